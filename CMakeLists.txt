@@ -1,0 +1,43 @@
+cmake_minimum_required(VERSION 3.10)
+project(roam)
+
+# One catkin package "roam"; each component is a subdirectory (DESIGN.md §2).
+
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+add_compile_options(-Wall -Wextra)
+
+find_package(catkin REQUIRED COMPONENTS
+  geometry_msgs
+  message_generation
+  roscpp
+  std_msgs
+)
+
+# Messages and services (generated as package "roam"); must precede catkin_package().
+add_subdirectory(roam_msgs)
+# Generated headers (<roam/SemanticOctomap.h>, ...) for every component below;
+# targets using them add_dependencies(<target> ${roam_EXPORTED_TARGETS}).
+include_directories(BEFORE ${CATKIN_DEVEL_PREFIX}/${CATKIN_GLOBAL_INCLUDE_DESTINATION})
+
+catkin_package(
+  CATKIN_DEPENDS geometry_msgs message_runtime roscpp std_msgs
+)
+
+if(CATKIN_ENABLE_TESTING)
+  # catkin skips a GTest with only a warning when GTest is missing; a test that was
+  # never built must not look like a test that passed.
+  if(NOT TARGET GTest::gtest)
+    message(FATAL_ERROR "GTest not found: install libgtest-dev (scripts/setup does).")
+  endif()
+  add_subdirectory(roam_msgs/test)
+endif()
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/semantic_octomap/CMakeLists.txt)
+  add_subdirectory(semantic_octomap)
+else()
+  message(WARNING "semantic_octomap/CMakeLists.txt not found: building without semantic_octomap")
+endif()

@@ -1,0 +1,30 @@
+<?xml version="1.0"?>
+<package format="3">
+  <name>roam</name>
+  <version>0.1.0</version>
+  <description>
+    ROAM: distributed multi-robot active semantic octree mapping. Semantic OcTree
+    mapping, semantic Shannon mutual information exploration, SE(3) viewpoint
+    optimisation and distributed Riemannian consensus for teams of ground robots.
+  </description>
+  <maintainer email="roam-dev@example.org">ROAM developers</maintainer>
+  <license>BSD-3-Clause</license>
+
+  <buildtool_depend>catkin</buildtool_depend>
+  <buildtool_depend>pkg-config</buildtool_depend>
+
+  <depend>geometry_msgs</depend>
+  <depend>roscpp</depend>
+  <depend>std_msgs</depend>
+  <depend>liboctomap-dev</depend>
+  <depend>zstd</depend>
+  <depend>eigen</depend>
+  <depend>bzip2</depend>
+
+  <build_depend>message_generation</build_depend>
+  <exec_depend>message_runtime</exec_depend>
+
+  <test_depend>rosunit</test_depend>
+  <test_depend>rostest</test_depend>
+  <test_depend>gtest</test_depend>
+</package>
