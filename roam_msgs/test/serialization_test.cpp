@@ -6,6 +6,8 @@
 #include <roam/SaveMap.h>
 #include <roam/SemanticOctomap.h>
 
+#include "expect_same_map.h"
+
 #include <gtest/gtest.h>
 #include <ros/serialization.h>
 
@@ -61,21 +63,6 @@ uint32_t expectedWireSize(const roam::SemanticOctomap& m) {
          static_cast<uint32_t>(m.data.size());
 }
 
-void expectSameMap(const roam::SemanticOctomap& a, const roam::SemanticOctomap& b) {
-  EXPECT_EQ(a.header.seq, b.header.seq);
-  EXPECT_EQ(a.header.stamp, b.header.stamp);
-  EXPECT_EQ(a.header.frame_id, b.header.frame_id);
-  EXPECT_EQ(a.robot_id, b.robot_id);
-  EXPECT_EQ(a.map_version, b.map_version);
-  EXPECT_EQ(a.resolution, b.resolution);  // bit-exact: float64 on the wire
-  EXPECT_EQ(a.num_stored_classes, b.num_stored_classes);
-  EXPECT_EQ(a.codec, b.codec);
-  EXPECT_EQ(a.is_delta, b.is_delta);
-  EXPECT_EQ(a.uncompressed_size, b.uncompressed_size);
-  ASSERT_EQ(a.data.size(), b.data.size());
-  EXPECT_TRUE(a.data == b.data);
-}
-
 TEST(SemanticOctomapMsg, TypeName) {
   EXPECT_STREQ(ros::message_traits::datatype<roam::SemanticOctomap>(), "roam/SemanticOctomap");
   EXPECT_TRUE(ros::message_traits::hasHeader<roam::SemanticOctomap>());
@@ -89,6 +76,7 @@ TEST(SemanticOctomapMsg, RoundTripWithPayload) {
   EXPECT_EQ(ser::serializationLength(sent), expectedWireSize(sent));
   EXPECT_EQ(wire.size(), expectedWireSize(sent));
   expectSameMap(sent, got);
+  EXPECT_EQ(got.header.seq, 17u);
   EXPECT_EQ(got.header.frame_id, "world");
   EXPECT_EQ(got.map_version, 0x0123456789ABCDEFull);
   EXPECT_DOUBLE_EQ(got.resolution, 0.2);

@@ -3,6 +3,8 @@
 #include <roam/GetSemanticOctomap.h>
 #include <roam/SemanticOctomap.h>
 
+#include "expect_same_map.h"
+
 #include <gtest/gtest.h>
 #include <ros/ros.h>
 
@@ -25,20 +27,6 @@ roam::SemanticOctomap makeMap() {
   for (std::size_t i = 0; i < m.data.size(); ++i) m.data[i] = static_cast<uint8_t>(i * 31 + 5);
   m.uncompressed_size = static_cast<uint32_t>(m.data.size());
   return m;
-}
-
-void expectSameMap(const roam::SemanticOctomap& a, const roam::SemanticOctomap& b) {
-  EXPECT_EQ(a.header.stamp, b.header.stamp);
-  EXPECT_EQ(a.header.frame_id, b.header.frame_id);
-  EXPECT_EQ(a.robot_id, b.robot_id);
-  EXPECT_EQ(a.map_version, b.map_version);
-  EXPECT_EQ(a.resolution, b.resolution);
-  EXPECT_EQ(a.num_stored_classes, b.num_stored_classes);
-  EXPECT_EQ(a.codec, b.codec);
-  EXPECT_EQ(a.is_delta, b.is_delta);
-  EXPECT_EQ(a.uncompressed_size, b.uncompressed_size);
-  ASSERT_EQ(a.data.size(), b.data.size());
-  EXPECT_TRUE(a.data == b.data);
 }
 
 TEST(SemanticOctomapTransport, LatchedTopic) {
