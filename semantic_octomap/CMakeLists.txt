@@ -1,0 +1,49 @@
+# semantic_octomap: the ROS-free semantic OcTree core (Ch. 3).
+find_package(octomap REQUIRED)
+find_package(Eigen3 REQUIRED)
+find_package(BZip2 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
+
+add_library(roam_semantic_octomap
+  src/class_palette.cpp
+  src/sensor_model.cpp
+  src/semantic_model.cpp
+  src/semantic_log_odds.cpp
+  src/node_record.cpp
+  src/semantic_octree_node.cpp
+  src/semantic_octree.cpp
+  src/labelled_cloud_integrator.cpp
+  src/map_codec.cpp
+  src/map_statistics.cpp
+  src/xyz_scan_file.cpp
+)
+target_include_directories(roam_semantic_octomap PUBLIC
+  ${CMAKE_CURRENT_SOURCE_DIR}/include ${OCTOMAP_INCLUDE_DIRS})
+target_link_libraries(roam_semantic_octomap PUBLIC ${OCTOMAP_LIBRARIES} PRIVATE PkgConfig::ZSTD BZip2::BZip2)
+
+add_executable(bench_mapping tools/bench_mapping.cpp)
+target_link_libraries(bench_mapping roam_semantic_octomap)
+set_target_properties(bench_mapping PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
+
+install(TARGETS roam_semantic_octomap bench_mapping
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY include/ DESTINATION ${CATKIN_GLOBAL_INCLUDE_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  # Tests that read ../shared find it through this definition.
+  get_filename_component(ROAM_REPOSITORY_DIR ${CMAKE_CURRENT_SOURCE_DIR}/.. REALPATH)
+  get_filename_component(ROAM_SHARED_DIR ${ROAM_REPOSITORY_DIR}/../shared ABSOLUTE)
+  catkin_add_gtest(test_semantic_log_odds test/test_semantic_log_odds.cpp)
+  catkin_add_gtest(test_semantic_octree test/test_semantic_octree.cpp)
+  catkin_add_gtest(test_labelled_cloud_integrator test/test_labelled_cloud_integrator.cpp)
+  catkin_add_gtest(test_map_codec test/test_map_codec.cpp)
+  catkin_add_gtest(test_real_scan_vs_octree test/test_real_scan_vs_octree.cpp)
+  foreach(t test_semantic_log_odds test_semantic_octree test_labelled_cloud_integrator test_map_codec
+            test_real_scan_vs_octree)
+    target_link_libraries(${t} roam_semantic_octomap GTest::gtest_main)
+    target_compile_definitions(${t} PRIVATE ROAM_SHARED_DIR="${ROAM_SHARED_DIR}")
+  endforeach()
+endif()

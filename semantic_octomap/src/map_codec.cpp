@@ -1,0 +1,184 @@
+#include "semantic_octomap/map_codec.h"
+
+#include <zstd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "semantic_octomap/morton.h"
+
+namespace roam {
+namespace {
+
+constexpr uint32_t kMagic = 0x4d4f5352;  // "RSOM"
+constexpr size_t kOuterHeaderBytes = 12;
+constexpr size_t kMinLeafBytes = 7 + 5 + 4;  // key + depth, colour + count, others
+constexpr unsigned kTreeDepth = 16;
+
+[[noreturn]] void fail(const std::string& message) { throw std::runtime_error("MapCodec: " + message); }
+
+/// First key of the region a node at `depth` covers, or fail when `key` is not the
+/// node key OctoMap uses at that depth (OcTreeBaseImpl::adjustKeyAtDepth).
+octomap::OcTreeKey regionStart(const octomap::OcTreeKey& key, unsigned depth) {
+  const unsigned diff = kTreeDepth - depth;
+  if (diff == 0) return key;
+  octomap::OcTreeKey start;
+  for (int i = 0; i < 3; ++i) {
+    const unsigned mask = (1u << diff) - 1;
+    if ((key.k[i] & mask) != (1u << (diff - 1))) fail("leaf key is not aligned to its depth " + std::to_string(depth));
+    start.k[i] = static_cast<octomap::key_type>(key.k[i] & ~mask);
+  }
+  return start;
+}
+
+}  // namespace
+
+std::vector<uint8_t> MapCodec::encode(const SemanticOcTree& tree, const MapEncodeOptions& options) {
+  std::vector<uint8_t> body;
+  ByteWriter w(body);
+  w.f64(tree.getResolution());
+  w.u8(static_cast<uint8_t>(tree.getTreeDepth()));
+  w.u8(static_cast<uint8_t>(tree.model().num_stored_classes));
+  w.u16(static_cast<uint16_t>(tree.palette().size()));
+  for (const SemanticClass& c : tree.palette().classes()) w.u16(c.id);
+  const size_t count_offset = body.size();
+  w.u32(0);
+  uint32_t leaves = 0;
+  NodeRecord rec;
+  for (auto it = tree.begin_leafs(), end = tree.end_leafs(); it != end; ++it) {
+    const octomap::OcTreeKey key = it.getKey();
+    w.u16(key.k[0]);
+    w.u16(key.k[1]);
+    w.u16(key.k[2]);
+    w.u8(static_cast<uint8_t>(it.getDepth()));
+    rec.colour_set = it->isColourSet();
+    rec.colour = it->colour();
+    rec.semantics = it->semantics();
+    rec.encode(w);
+    ++leaves;
+  }
+  for (int i = 0; i < 4; ++i) body[count_offset + i] = static_cast<uint8_t>(leaves >> (8 * i));
+
+  std::vector<uint8_t> out;
+  ByteWriter header(out);
+  header.u32(kMagic);
+  header.u16(kVersion);
+  header.u8((options.compress ? 1 : 0) | (options.delta ? 2 : 0));
+  header.u8(0);
+  header.u32(static_cast<uint32_t>(body.size()));
+  if (!options.compress) {
+    out.insert(out.end(), body.begin(), body.end());
+    return out;
+  }
+  out.resize(kOuterHeaderBytes + ZSTD_compressBound(body.size()));
+  const size_t n = ZSTD_compress(out.data() + kOuterHeaderBytes, out.size() - kOuterHeaderBytes, body.data(),
+                                 body.size(), options.zstd_level);
+  if (ZSTD_isError(n)) fail(std::string("zstd compression failed: ") + ZSTD_getErrorName(n));
+  out.resize(kOuterHeaderBytes + n);
+  return out;
+}
+
+MapCodec::Decoded MapCodec::decode(const uint8_t* data, size_t size, const MapDecodeLimits& limits) {
+  Decoded map;
+  ByteReader outer(data, size, "MapCodec header");
+  if (outer.u32() != kMagic) fail("not a ROAM semantic map payload (bad magic)");
+  const uint16_t version = outer.u16();
+  if (version != kVersion) fail("unsupported codec version " + std::to_string(version));
+  const uint8_t flags = outer.u8();
+  if (flags & ~3u) fail("unknown flags " + std::to_string(flags));
+  map.compressed = flags & 1;
+  map.delta = flags & 2;
+  outer.u8();
+  map.body_size = outer.u32();
+  if (map.body_size > limits.max_body_bytes)
+    fail("declared body of " + std::to_string(map.body_size) + " bytes exceeds the limit of " +
+         std::to_string(limits.max_body_bytes));
+
+  std::vector<uint8_t> inflated;
+  const uint8_t* body = data + kOuterHeaderBytes;
+  size_t body_size = size - kOuterHeaderBytes;
+  if (map.compressed) {
+    const unsigned long long content = ZSTD_getFrameContentSize(body, body_size);
+    if (content == ZSTD_CONTENTSIZE_ERROR || content == ZSTD_CONTENTSIZE_UNKNOWN)
+      fail("compressed body is not a zstd frame with a known size");
+    if (content != map.body_size)
+      fail("zstd frame holds " + std::to_string(content) + " bytes, header declares " + std::to_string(map.body_size));
+    inflated.resize(map.body_size);
+    const size_t n = ZSTD_decompress(inflated.data(), inflated.size(), body, body_size);
+    if (ZSTD_isError(n)) fail(std::string("zstd decompression failed: ") + ZSTD_getErrorName(n));
+    if (n != map.body_size) fail("decompressed size differs from the declared size");
+    body = inflated.data();
+    body_size = inflated.size();
+  } else if (body_size != map.body_size) {
+    fail("body holds " + std::to_string(body_size) + " bytes, header declares " + std::to_string(map.body_size));
+  }
+
+  ByteReader r(body, body_size, "MapCodec body");
+  map.resolution = r.f64();
+  if (!std::isfinite(map.resolution) || !(map.resolution > 0.0)) fail("resolution is not a positive number");
+  const unsigned depth = r.u8();
+  if (depth != kTreeDepth) fail("tree depth " + std::to_string(depth) + " (only 16 is supported)");
+  map.num_stored_classes = r.u8();
+  if (map.num_stored_classes < 1 || map.num_stored_classes > SemanticModel::kMaxStoredClasses)
+    fail("K_s = " + std::to_string(map.num_stored_classes) + " outside 1..8");
+  const int num_classes = r.u16();
+  if (num_classes < 1) fail("empty class palette");
+  map.class_ids.resize(num_classes);
+  for (uint16_t& id : map.class_ids) id = r.u16();
+  std::vector<uint16_t> sorted_ids = map.class_ids;
+  std::sort(sorted_ids.begin(), sorted_ids.end());
+  if (sorted_ids.front() == kFreeClassId) fail("palette contains class id 0");
+  if (std::adjacent_find(sorted_ids.begin(), sorted_ids.end()) != sorted_ids.end()) fail("palette repeats a class id");
+
+  const uint32_t leaf_count = r.u32();
+  if (static_cast<uint64_t>(leaf_count) * kMinLeafBytes > r.remaining())
+    fail("declares " + std::to_string(leaf_count) + " leaves, more than the payload can hold");
+  map.leaves.reserve(leaf_count);
+  std::vector<std::pair<uint64_t, uint64_t>> regions;
+  regions.reserve(leaf_count);
+  for (uint32_t i = 0; i < leaf_count; ++i) {
+    Leaf leaf;
+    leaf.key.k[0] = r.u16();
+    leaf.key.k[1] = r.u16();
+    leaf.key.k[2] = r.u16();
+    leaf.depth = r.u8();
+    if (leaf.depth > kTreeDepth) fail("leaf depth " + std::to_string(leaf.depth) + " beyond 16");
+    const uint64_t start = mortonCode(regionStart(leaf.key, leaf.depth));
+    regions.emplace_back(start, start + (uint64_t(1) << (3 * (kTreeDepth - leaf.depth))));
+    leaf.data = NodeRecord::decode(r, "MapCodec leaf");
+    const SemanticLogOdds& s = leaf.data.semantics;
+    if (s.size() > map.num_stored_classes) fail("a leaf stores more classes than K_s");
+    for (const ClassLogOdds& e : s)
+      if (!std::binary_search(sorted_ids.begin(), sorted_ids.end(), e.class_id))
+        fail("a leaf stores class id " + std::to_string(e.class_id) + " which is not in the palette");
+    if ((s.size() == num_classes) != (s.others() == SemanticLogOdds::kEmpty))
+      fail("a leaf's 'others' must be -inf exactly when it stores every class");
+    map.leaves.push_back(std::move(leaf));
+  }
+  if (r.remaining() != 0) fail(std::to_string(r.remaining()) + " unexpected bytes after the last leaf");
+  std::sort(regions.begin(), regions.end());
+  for (size_t i = 1; i < regions.size(); ++i)
+    if (regions[i].first < regions[i - 1].second) fail("two leaves overlap");
+  return map;
+}
+
+void MapCodec::apply(const Decoded& map, SemanticOcTree& tree) {
+  if (map.resolution != tree.getResolution())
+    fail("map resolution " + std::to_string(map.resolution) + " m differs from this map's " +
+         std::to_string(tree.getResolution()) + " m");
+  if (map.num_stored_classes != tree.model().num_stored_classes)
+    fail("map keeps K_s = " + std::to_string(map.num_stored_classes) + ", this map " +
+         std::to_string(tree.model().num_stored_classes));
+  const auto& classes = tree.palette().classes();
+  bool same = classes.size() == map.class_ids.size();
+  for (size_t i = 0; same && i < classes.size(); ++i) same = classes[i].id == map.class_ids[i];
+  if (!same) fail("the map's class palette differs from this map's palette");
+
+  if (!map.delta) tree.clear();
+  for (const Leaf& leaf : map.leaves)
+    tree.setLeaf(leaf.key, leaf.depth, leaf.data.semantics, leaf.data.colour_set, leaf.data.colour);
+  tree.updateInnerOccupancy();
+}
+
+}  // namespace roam

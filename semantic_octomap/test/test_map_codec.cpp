@@ -1,0 +1,202 @@
+// MapCodec: round trips, and corrupt / hostile payloads that must be refused whole.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "semantic_octomap/byte_io.h"
+#include "semantic_octomap/map_codec.h"
+#include "test_helpers.h"
+
+namespace roam {
+namespace {
+
+std::unique_ptr<SemanticOcTree> sampleTree(unsigned seed, int clouds = 4) {
+  auto tree = std::make_unique<SemanticOcTree>(test::makeOptions(5, 3, 0.2));
+  test::fillRandomScene(*tree, seed, clouds);
+  return tree;
+}
+
+std::vector<uint8_t> fingerprint(const SemanticOcTree& tree) {
+  return MapCodec::encode(tree, MapEncodeOptions{false, 0, false});
+}
+
+class CodecRoundTrip : public ::testing::TestWithParam<bool> {};
+
+TEST_P(CodecRoundTrip, DecodedMapEqualsTheOriginal) {
+  const auto tree = sampleTree(4);
+  MapEncodeOptions options;
+  options.compress = GetParam();
+  const std::vector<uint8_t> bytes = MapCodec::encode(*tree, options);
+  const MapCodec::Decoded decoded = MapCodec::decode(bytes);
+  EXPECT_EQ(decoded.compressed, GetParam());
+  EXPECT_FALSE(decoded.delta);
+  EXPECT_EQ(decoded.leaves.size(), tree->getNumLeafNodes());
+  EXPECT_EQ(decoded.resolution, 0.2);
+  EXPECT_EQ(decoded.num_stored_classes, 3);
+
+  SemanticOcTree copy(tree->options());
+  MapCodec::apply(decoded, copy);
+  EXPECT_TRUE(copy == *tree);
+  EXPECT_EQ(copy.size(), tree->size());
+  for (auto a = tree->begin_tree(), b = copy.begin_tree(); a != tree->end_tree(); ++a, ++b) ASSERT_TRUE(*a == *b);
+  EXPECT_EQ(fingerprint(copy), fingerprint(*tree));
+}
+
+INSTANTIATE_TEST_SUITE_P(Compression, CodecRoundTrip, ::testing::Values(false, true),
+                         [](const ::testing::TestParamInfo<bool>& info) { return info.param ? "zstd" : "raw"; });
+
+TEST(MapCodec, CompressionShrinksAndFullMapReplaces) {
+  const auto tree = sampleTree(4);
+  const auto raw = MapCodec::encode(*tree, MapEncodeOptions{false, 0, false});
+  const auto packed = MapCodec::encode(*tree, MapEncodeOptions{true, 3, false});
+  EXPECT_LT(packed.size() * 2, raw.size());
+  // Applying a full map to a tree with other content leaves only the map.
+  auto other = sampleTree(99);
+  MapCodec::apply(MapCodec::decode(packed), *other);
+  EXPECT_TRUE(*other == *tree);
+}
+
+TEST(MapCodec, DeltaOverwritesOnlyItsLeaves) {
+  auto base = std::make_unique<SemanticOcTree>(test::makeOptions(5, 3, 0.2));
+  const octomap::OcTreeKey a = base->coordToKey(1.0, 1.0, 1.0), b = base->coordToKey(-2.0, 0.5, 0.1);
+  base->integrateHit(a, 2);
+  SemanticOcTree update(base->options());
+  update.integrateHit(b, 4);
+  MapEncodeOptions options;
+  options.delta = true;
+  MapCodec::apply(MapCodec::decode(MapCodec::encode(update, options)), *base);
+  EXPECT_EQ(base->search(a)->semantics().mostLikelyClass(), 2);
+  EXPECT_EQ(base->search(b)->semantics().mostLikelyClass(), 4);
+}
+
+TEST(MapCodec, TruncatedPayloadsThrow) {
+  const auto tree = sampleTree(6, 1);
+  for (bool compress : {false, true}) {
+    const auto bytes = MapCodec::encode(*tree, MapEncodeOptions{compress, 3, false});
+    for (size_t cut = 0; cut < bytes.size(); cut += 1 + bytes.size() / 400)
+      EXPECT_THROW(MapCodec::decode(bytes.data(), cut, MapDecodeLimits()), std::runtime_error) << "cut " << cut;
+  }
+}
+
+TEST(MapCodec, RandomByteFlipsNeverCrashOrCorruptTheTarget) {
+  const auto source = sampleTree(7, 1);
+  const auto target = sampleTree(8, 1);
+  const std::vector<uint8_t> before = fingerprint(*target);
+  std::mt19937 rng(5);
+  int rejected = 0, trials = 0;
+  for (bool compress : {false, true}) {
+    const auto bytes = MapCodec::encode(*source, MapEncodeOptions{compress, 3, false});
+    for (int t = 0; t < 400; ++t, ++trials) {
+      std::vector<uint8_t> corrupt = bytes;
+      const int flips = 1 + rng() % 3;
+      for (int f = 0; f < flips; ++f) corrupt[rng() % corrupt.size()] ^= static_cast<uint8_t>(1 + rng() % 255);
+      try {
+        const MapCodec::Decoded decoded = MapCodec::decode(corrupt);
+        // A flip that still decodes (e.g. inside a log-odds value) is a valid map.
+        SemanticOcTree scratch(source->options());
+        MapCodec::apply(decoded, scratch);
+        for (auto it = scratch.begin_leafs(); it != scratch.end_leafs(); ++it)
+          scratch.validateSemantics(it->semantics(), "leaf");
+      } catch (const std::runtime_error&) {
+        ++rejected;
+      }
+    }
+  }
+  EXPECT_GT(rejected, trials / 4);
+  EXPECT_EQ(fingerprint(*target), before);
+}
+
+// Patches a little-endian u32 at `offset`.
+void patchU32(std::vector<uint8_t>& bytes, size_t offset, uint32_t value) {
+  for (int i = 0; i < 4; ++i) bytes[offset + i] = static_cast<uint8_t>(value >> (8 * i));
+}
+
+TEST(MapCodec, HostileSizesAreRefused) {
+  const auto tree = sampleTree(3, 1);
+  auto raw = MapCodec::encode(*tree, MapEncodeOptions{false, 0, false});
+  // Leaf count far beyond what the payload holds (no huge allocation).
+  const size_t leaf_count_offset = 12 + 8 + 1 + 1 + 2 + 2 * 5;
+  auto many = raw;
+  patchU32(many, leaf_count_offset, 0xfffffff0u);
+  EXPECT_THROW(MapCodec::decode(many), std::runtime_error);
+  // Declared body size beyond the decoder's limit: a decompression bomb is refused
+  // before inflating anything.
+  auto packed = MapCodec::encode(*tree, MapEncodeOptions{true, 3, false});
+  MapDecodeLimits small;
+  small.max_body_bytes = 1000;
+  EXPECT_THROW(MapCodec::decode(packed.data(), packed.size(), small), std::runtime_error);
+  auto lying = packed;
+  patchU32(lying, 8, 0x0fffffffu);
+  EXPECT_THROW(MapCodec::decode(lying), std::runtime_error);
+  // Trailing garbage and bad magic.
+  auto trailing = raw;
+  trailing.push_back(0);
+  EXPECT_THROW(MapCodec::decode(trailing), std::runtime_error);
+  auto magic = raw;
+  magic[0] ^= 0xff;
+  EXPECT_THROW(MapCodec::decode(magic), std::runtime_error);
+}
+
+TEST(MapCodec, RefusesMapsThatDoNotFitTheTarget) {
+  const auto tree = sampleTree(2, 1);
+  const MapCodec::Decoded decoded = MapCodec::decode(MapCodec::encode(*tree, MapEncodeOptions()));
+  for (const SemanticOcTreeOptions& options :
+       {test::makeOptions(5, 3, 0.1), test::makeOptions(6, 3, 0.2), test::makeOptions(5, 2, 0.2)}) {
+    SemanticOcTree target(options);
+    target.integrateHit(target.coordToKey(0.0, 0.0, 0.0), 1);
+    const auto before = fingerprint(target);
+    EXPECT_THROW(MapCodec::apply(decoded, target), std::runtime_error);
+    EXPECT_EQ(fingerprint(target), before);
+  }
+}
+
+TEST(MapCodec, InvalidLeavesAreRefused) {
+  // Hand-made bodies: one leaf with a given record.
+  auto payload = [](uint8_t depth, uint16_t key, uint16_t class_id, float log_odds, float others, uint8_t n) {
+    std::vector<uint8_t> body;
+    ByteWriter w(body);
+    w.f64(0.2);
+    w.u8(16);
+    w.u8(3);
+    w.u16(2);
+    w.u16(1);
+    w.u16(2);
+    w.u32(1);
+    w.u16(key);
+    w.u16(key);
+    w.u16(key);
+    w.u8(depth);
+    w.u8(0);
+    w.u8(0);
+    w.u8(0);
+    w.u8(0);
+    w.u8(n);
+    for (int i = 0; i < n; ++i) {
+      w.u16(class_id);
+      w.f32(log_odds);
+    }
+    w.f32(others);
+    std::vector<uint8_t> out;
+    ByteWriter h(out);
+    h.u32(0x4d4f5352);
+    h.u16(1);
+    h.u8(0);
+    h.u8(0);
+    h.u32(static_cast<uint32_t>(body.size()));
+    out.insert(out.end(), body.begin(), body.end());
+    return out;
+  };
+  EXPECT_NO_THROW(MapCodec::decode(payload(16, 32768, 1, 0.5f, -1.0f, 1)));
+  EXPECT_THROW(MapCodec::decode(payload(16, 32768, 7, 0.5f, -1.0f, 1)), std::runtime_error);  // not in palette
+  EXPECT_THROW(MapCodec::decode(payload(16, 32768, 1, std::nanf(""), -1.0f, 1)), std::runtime_error);
+  EXPECT_THROW(MapCodec::decode(payload(16, 32768, 1, 0.5f, std::nanf(""), 1)), std::runtime_error);
+  EXPECT_THROW(MapCodec::decode(payload(16, 32768, 1, 0.5f, -1.0f, 2)), std::runtime_error);  // id twice
+  EXPECT_THROW(MapCodec::decode(payload(17, 32768, 1, 0.5f, -1.0f, 1)), std::runtime_error);  // depth
+  EXPECT_THROW(MapCodec::decode(payload(15, 32768, 1, 0.5f, -1.0f, 1)), std::runtime_error);  // unaligned key
+  EXPECT_NO_THROW(MapCodec::decode(payload(15, 32769, 1, 0.5f, -1.0f, 1)));
+  EXPECT_THROW(MapCodec::decode(payload(16, 32768, 1, 0.5f, -std::numeric_limits<float>::infinity(), 1)),
+               std::runtime_error);  // others empty although class 2 is not stored
+}
+
+}  // namespace
+}  // namespace roam

@@ -1,0 +1,280 @@
+// Alg. 1 and Alg. 2 against values derived by hand from the algorithms' text.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include <octomap/OcTree.h>
+
+#include "semantic_octomap/map_statistics.h"
+#include "semantic_octomap/semantic_log_odds.h"
+
+namespace roam {
+namespace {
+
+const double kPhiMinus = std::log(0.4 / 0.6);
+const double kHit = std::log(0.7 / 0.3);  // phi+ + psi+
+const double kPsi = 1.0;
+const double kPhiPlus = kHit - kPsi;
+// octomap::OcTree's default clamps (p = 0.1192, 0.971).
+const double kMin = std::log(0.1192 / 0.8808);
+const double kMax = std::log(0.971 / 0.029);
+constexpr double kTol = 1e-5;
+
+SemanticModel model(int K, int Ks) {
+  SemanticModel m;
+  m.num_classes = K;
+  m.num_stored_classes = Ks;
+  return m;
+}
+
+void expectEntry(const SemanticLogOdds& s, int i, uint16_t id, double log_odds) {
+  ASSERT_LT(i, s.size());
+  EXPECT_EQ(s[i].class_id, id) << "entry " << i;
+  EXPECT_NEAR(s[i].log_odds, log_odds, kTol) << "entry " << i << " (class " << id << ")";
+}
+
+double lse(std::initializer_list<double> v) {
+  double sum = 0.0;
+  for (double x : v) sum += std::exp(x);
+  return std::log(sum);
+}
+
+TEST(SemanticLogOdds, DefaultsAreOctomapDefaults) {
+  const SemanticSensorModel s;
+  EXPECT_NEAR(s.phi_minus, kPhiMinus, 1e-6);
+  EXPECT_NEAR(s.phi_plus + s.psi_plus, kHit, 1e-6);
+  EXPECT_NEAR(s.clamp_min, kMin, 1e-6);
+  EXPECT_NEAR(s.clamp_max, kMax, 1e-6);
+  EXPECT_EQ(SemanticLogOdds().occupancyLogOdds(), 0.0f);
+}
+
+// K = 5 classes, K_s = 3, prior h_0: occupancy 0.5 spread over the 5 classes.
+TEST(SemanticLogOdds, Algorithm1FirstHitFromPrior) {
+  SemanticLogOdds s;
+  s.integrateHit(2, model(5, 3));
+  // Line 6: h_aux = others + log alpha, alpha = 1/5; line 8 adds phi+ + psi+.
+  // Line 7: the remaining 4/5 of others gets phi+.
+  const double h2 = -std::log(5.0) + kHit, others = kPhiPlus + std::log(4.0 / 5.0);
+  ASSERT_EQ(s.size(), 1);
+  expectEntry(s, 0, 2, h2);
+  EXPECT_NEAR(s.others(), others, kTol);
+  EXPECT_NEAR(s.occupancyLogOdds(), lse({h2, others}), kTol);
+}
+
+// The values below follow Alg. 1 line by line (worked in double precision outside
+// this code base): classes 2, 4, 3 enter the top 3, `others` reaches its clamp, and
+// class 5 first joins `others` (line 11) and then pushes class 3 out.
+TEST(SemanticLogOdds, Algorithm1HandDerivedSequence) {
+  const SemanticModel m = model(5, 3);
+  struct Step {
+    uint16_t hit;
+    std::vector<ClassLogOdds> entries;
+    double others;
+  };
+  const std::vector<Step> steps = {
+      {2, {{2, -0.7621401f}}, -0.3758457},
+      {2, {{2, 0.0851578f}}, -0.5285478},
+      {2, {{2, 0.9324557f}}, -0.6812500},
+      {2, {{2, 1.7797535f}}, -0.8339521},
+      {4, {{2, 1.6270514f}, {4, -1.3729486f}}, -1.2743363},
+      {4, {{2, 1.4743492f}, {4, -0.5256508f}}, -1.4270385},
+      {4, {{2, 1.3216471f}, {4, 0.3216471f}}, -1.5797406},
+      {3, {{2, 1.1689450f}, {4, 0.1689450f}, {3, -1.8310550f}}, kMin},
+      {3, {{2, 1.0162428f}, {4, 0.0162428f}, {3, -0.9837572f}}, kMin},
+      {5, {{2, 0.8635407f}, {4, -0.1364593f}, {3, -1.1364593f}}, -1.5326155},
+      {5, {{2, 0.7108386f}, {4, -0.2891614f}, {3, -1.2891614f}}, -1.0652031},
+      {5, {{2, 0.5581364f}, {4, -0.4418636f}, {5, -0.9110524f}}, -0.9560423},
+  };
+  SemanticLogOdds s;
+  for (size_t k = 0; k < steps.size(); ++k) {
+    SCOPED_TRACE("step " + std::to_string(k + 1) + ": hit of class " + std::to_string(steps[k].hit));
+    s.integrateHit(steps[k].hit, m);
+    ASSERT_EQ(s.size(), static_cast<int>(steps[k].entries.size()));
+    for (size_t i = 0; i < steps[k].entries.size(); ++i)
+      expectEntry(s, static_cast<int>(i), steps[k].entries[i].class_id, steps[k].entries[i].log_odds);
+    EXPECT_NEAR(s.others(), steps[k].others, kTol);
+  }
+  EXPECT_EQ(s.find(3), nullptr);
+
+  // Ten misses: every element drops by 10 phi- and clamps at the lower limit;
+  // equal values then sort by id.
+  for (int i = 0; i < 10; ++i) s.integrateMiss(m);
+  expectEntry(s, 0, 2, kMin);
+  expectEntry(s, 1, 4, kMin);
+  expectEntry(s, 2, 5, kMin);
+  EXPECT_NEAR(s.others(), kMin, kTol);
+  EXPECT_NEAR(s.occupancyLogOdds(), kMin + std::log(4.0), kTol);
+
+  // Hits of class 2 saturate it at the upper limit while the others stay clamped low.
+  for (int i = 0; i < 20; ++i) s.integrateHit(2, m);
+  expectEntry(s, 0, 2, kMax);
+  expectEntry(s, 1, 4, kMin);
+  EXPECT_NEAR(s.others(), kMin, kTol);
+}
+
+TEST(SemanticLogOdds, MissOnPriorIsOctomapMiss) {
+  const SemanticModel m = model(6, 3);
+  SemanticLogOdds s;
+  s.integrateMiss(m);
+  EXPECT_EQ(s.size(), 0);
+  EXPECT_NEAR(s.occupancyLogOdds(), kPhiMinus, 1e-6);
+}
+
+TEST(SemanticLogOdds, EveryClassStoredLeavesOthersEmpty) {
+  const SemanticModel m = model(2, 3);
+  SemanticLogOdds s;
+  s.integrateHit(1, m);
+  EXPECT_NEAR(s.others(), kPhiPlus + std::log(0.5), kTol);
+  s.integrateHit(2, m);
+  EXPECT_EQ(s.others(), SemanticLogOdds::kEmpty);
+  // The empty rest is never clamped into existence.
+  for (int i = 0; i < 30; ++i) s.integrateMiss(m);
+  EXPECT_EQ(s.others(), SemanticLogOdds::kEmpty);
+  EXPECT_NEAR(s.occupancyLogOdds(), kMin + std::log(2.0), kTol);
+}
+
+// With one class the semantic update is octomap::OcTree's, value for value.
+TEST(SemanticLogOdds, OneClassMatchesOctomapNode) {
+  const SemanticModel m = model(1, 3);
+  octomap::OcTree reference(0.1);
+  const octomap::OcTreeKey key = reference.coordToKey(0.05, 0.05, 0.05);
+  std::mt19937 rng(7);
+  SemanticLogOdds s;
+  for (int i = 0; i < 500; ++i) {
+    const bool hit = rng() % 3 == 0;
+    reference.updateNode(key, hit);
+    if (hit)
+      s.integrateHit(1, m);
+    else
+      s.integrateMiss(m);
+    ASSERT_NEAR(s.occupancyLogOdds(), reference.search(key)->getLogOdds(), 1e-5) << "after update " << i;
+  }
+}
+
+// Sec. 3.5.3: K_s = 2, K = 6 and a classifier wrong 35% of the time (uniformly over
+// the 5 wrong classes): the true class becomes the most likely.
+TEST(SemanticLogOdds, TrueClassRecoveredWithTwoStoredClasses) {
+  const SemanticModel m = model(6, 2);
+  std::mt19937 rng(42);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  int recovered = 0;
+  const int voxels = 300;
+  for (int v = 0; v < voxels; ++v) {
+    const uint16_t truth = static_cast<uint16_t>(1 + v % 6);
+    SemanticLogOdds s;
+    for (int hit = 0; hit < 60; ++hit) {
+      uint16_t label = truth;
+      if (u(rng) < 0.35) {
+        label = static_cast<uint16_t>(1 + rng() % 5);
+        if (label >= truth) ++label;
+      }
+      s.integrateHit(label, m);
+    }
+    recovered += s.mostLikelyClass() == truth;
+  }
+  EXPECT_GE(recovered, voxels * 99 / 100) << recovered << " of " << voxels;
+}
+
+// Alg. 2 with K = |K_f| + 1, where our slicing by the true class count equals the
+// dissertation's 1 + |K_f| - |s.d|.
+TEST(SemanticLogOdds, Algorithm2HandDerivedFusion) {
+  // Child A stores {1: 2.0, 2: 0.5}; classes 3 and 4 at -1 each.
+  // Child B stores {3: 1.0}; classes 1, 2 and 4 at -0.5 each.
+  const ClassLogOdds a_entries[] = {{1, 2.0f}, {2, 0.5f}};
+  const ClassLogOdds b_entries[] = {{3, 1.0f}};
+  SemanticLogOdds a, b;
+  a.assign(a_entries, 2, static_cast<float>(std::log(2.0) - 1.0));
+  b.assign(b_entries, 1, static_cast<float>(std::log(3.0) - 0.5));
+  const SemanticLogOdds* children[] = {&a, &b};
+
+  // o_A = -1, o_B = -0.5; fused 1: (2 - 0.5)/2, 2: (0.5 - 0.5)/2, 3: (-1 + 1)/2, others (-1 - 0.5)/2.
+  const SemanticLogOdds fused3 = SemanticLogOdds::fuse(children, 2, model(4, 3));
+  ASSERT_EQ(fused3.size(), 3);
+  expectEntry(fused3, 0, 1, 0.75);
+  expectEntry(fused3, 1, 2, 0.0);
+  expectEntry(fused3, 2, 3, 0.0);
+  EXPECT_NEAR(fused3.others(), -0.75, kTol);
+
+  // K_s = 2: class 3 (tied with 2, larger id) joins others: log(e^-0.75 + e^0).
+  const SemanticLogOdds fused2 = SemanticLogOdds::fuse(children, 2, model(4, 2));
+  ASSERT_EQ(fused2.size(), 2);
+  expectEntry(fused2, 0, 1, 0.75);
+  expectEntry(fused2, 1, 2, 0.0);
+  EXPECT_NEAR(fused2.others(), lse({-0.75, 0.0}), kTol);
+}
+
+TEST(SemanticLogOdds, FusionOfIdenticalChildrenIsTheChild) {
+  const SemanticModel m = model(7, 3);
+  SemanticLogOdds s;
+  s.integrateHit(4, m);
+  s.integrateHit(2, m);
+  s.integrateHit(4, m);
+  s.integrateMiss(m);
+  for (int n = 1; n <= 8; ++n) {
+    std::vector<const SemanticLogOdds*> children(n, &s);
+    EXPECT_EQ(SemanticLogOdds::fuse(children.data(), n, m), s) << n << " children";
+  }
+}
+
+TEST(SemanticLogOdds, OneClassFusionInventsNoOthers) {
+  // K = 1: A stores the class at 3.0, B is free space with no class stored (-1.5).
+  const SemanticModel m = model(1, 3);
+  const ClassLogOdds a_entries[] = {{1, 3.0f}};
+  SemanticLogOdds a, b(-1.5f);
+  a.assign(a_entries, 1, SemanticLogOdds::kEmpty);
+  const SemanticLogOdds* children[] = {&a, &b};
+  const SemanticLogOdds fused = SemanticLogOdds::fuse(children, 2, m);
+  ASSERT_EQ(fused.size(), 1);
+  expectEntry(fused, 0, 1, 0.75);
+  EXPECT_EQ(fused.others(), SemanticLogOdds::kEmpty);
+}
+
+TEST(MapStatistics, PmfAndEntropyOfThePrior) {
+  const int K = 4;
+  const SemanticLogOdds prior;  // occupancy 0.5, spread over 4 classes
+  const ClassPmf pmf = classPmf(prior, K);
+  EXPECT_NEAR(pmf.free, 0.5, 1e-12);
+  EXPECT_NEAR(pmf.others, 0.5, 1e-12);
+  EXPECT_EQ(pmf.others_count, K);
+  EXPECT_NEAR(cellEntropy(prior, K), -0.5 * std::log(0.5) - 4 * 0.125 * std::log(0.125), 1e-9);
+}
+
+TEST(MapStatistics, PmfIsSoftmax) {
+  const ClassLogOdds entries[] = {{3, 1.0f}, {1, -0.5f}};
+  SemanticLogOdds s;
+  s.assign(entries, 2, 0.2f);
+  const double z = 1.0 + std::exp(1.0) + std::exp(-0.5) + std::exp(0.2);
+  const ClassPmf pmf = classPmf(s, 5);
+  EXPECT_NEAR(pmf.free, 1.0 / z, 1e-7);
+  ASSERT_EQ(pmf.stored.size(), 2u);
+  EXPECT_EQ(pmf.stored[0].first, 3);
+  EXPECT_NEAR(pmf.stored[0].second, std::exp(1.0) / z, 1e-7);
+  EXPECT_NEAR(pmf.stored[1].second, std::exp(-0.5) / z, 1e-7);
+  EXPECT_NEAR(pmf.others, std::exp(0.2) / z, 1e-7);
+  const double po = std::exp(0.2) / z;
+  const double h = -(1 / z) * std::log(1 / z) - (std::exp(1.0) / z) * std::log(std::exp(1.0) / z) -
+                   (std::exp(-0.5) / z) * std::log(std::exp(-0.5) / z) - po * std::log(po / 3);
+  EXPECT_NEAR(cellEntropy(s, 5), h, 1e-6);
+}
+
+TEST(SemanticSensorModel, RejectsBadParameters) {
+  SemanticSensorModel s;
+  EXPECT_NO_THROW(s.validate());
+  s.clamp_min = 5.0f;
+  EXPECT_THROW(s.validate(), std::invalid_argument);
+  s = SemanticSensorModel();
+  s.prior_occupancy = 1.0;
+  EXPECT_THROW(s.validate(), std::invalid_argument);
+  s = SemanticSensorModel();
+  s.phi_minus = std::nanf("");
+  EXPECT_THROW(s.validate(), std::invalid_argument);
+  SemanticModel m;
+  m.num_stored_classes = 9;
+  EXPECT_THROW(m.validate(), std::invalid_argument);
+  m.num_stored_classes = 0;
+  EXPECT_THROW(m.validate(), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace roam
