@@ -12,9 +12,17 @@ add_compile_options(-Wall -Wextra)
 
 find_package(catkin REQUIRED COMPONENTS
   geometry_msgs
+  message_filters
   message_generation
+  nav_msgs
+  nodelet
   roscpp
+  sensor_msgs
   std_msgs
+  std_srvs
+  tf2_eigen
+  tf2_ros
+  visualization_msgs
 )
 
 # Messages and services (generated as package "roam"); must precede catkin_package().
@@ -24,7 +32,8 @@ add_subdirectory(roam_msgs)
 include_directories(BEFORE ${CATKIN_DEVEL_PREFIX}/${CATKIN_GLOBAL_INCLUDE_DESTINATION})
 
 catkin_package(
-  CATKIN_DEPENDS geometry_msgs message_runtime roscpp std_msgs
+  CATKIN_DEPENDS geometry_msgs message_filters message_runtime nav_msgs nodelet roscpp sensor_msgs std_msgs
+                 std_srvs tf2_eigen tf2_ros visualization_msgs
 )
 
 if(CATKIN_ENABLE_TESTING)

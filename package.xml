@@ -14,6 +14,14 @@
   <buildtool_depend>pkg-config</buildtool_depend>
 
   <depend>geometry_msgs</depend>
+  <depend>message_filters</depend>
+  <depend>nav_msgs</depend>
+  <depend>nodelet</depend>
+  <depend>sensor_msgs</depend>
+  <depend>std_srvs</depend>
+  <depend>tf2_eigen</depend>
+  <depend>tf2_ros</depend>
+  <depend>visualization_msgs</depend>
   <depend>roscpp</depend>
   <depend>std_msgs</depend>
   <depend>liboctomap-dev</depend>
@@ -27,4 +35,7 @@
   <test_depend>rosunit</test_depend>
   <test_depend>rostest</test_depend>
   <test_depend>gtest</test_depend>
+  <export>
+    <nodelet plugin="${prefix}/nodelet_plugins.xml"/>
+  </export>
 </package>

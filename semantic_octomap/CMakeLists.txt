@@ -17,6 +17,9 @@ add_library(roam_semantic_octomap
   src/map_codec.cpp
   src/map_statistics.cpp
   src/xyz_scan_file.cpp
+  src/depth_projection.cpp
+  src/grid_projection.cpp
+  src/occupied_cells.cpp
 )
 target_include_directories(roam_semantic_octomap PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}/include ${OCTOMAP_INCLUDE_DIRS})
@@ -41,9 +44,29 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_labelled_cloud_integrator test/test_labelled_cloud_integrator.cpp)
   catkin_add_gtest(test_map_codec test/test_map_codec.cpp)
   catkin_add_gtest(test_real_scan_vs_octree test/test_real_scan_vs_octree.cpp)
+  catkin_add_gtest(test_depth_projection test/test_depth_projection.cpp)
+  catkin_add_gtest(test_map_views test/test_map_views.cpp)
   foreach(t test_semantic_log_odds test_semantic_octree test_labelled_cloud_integrator test_map_codec
-            test_real_scan_vs_octree)
+            test_real_scan_vs_octree test_depth_projection test_map_views)
     target_link_libraries(${t} roam_semantic_octomap GTest::gtest_main)
     target_compile_definitions(${t} PRIVATE ROAM_SHARED_DIR="${ROAM_SHARED_DIR}")
   endforeach()
 endif()
+
+# ROS layer: message conversions and the nodelets roam/SemanticCloud, roam/SemanticMapping.
+add_library(roam_semantic_octomap_ros
+  src/ros/cloud_conversion.cpp
+  src/ros/mapping_params.cpp
+)
+target_include_directories(roam_semantic_octomap_ros PUBLIC ${catkin_INCLUDE_DIRS})
+target_link_libraries(roam_semantic_octomap_ros PUBLIC roam_semantic_octomap ${catkin_LIBRARIES})
+add_dependencies(roam_semantic_octomap_ros ${roam_EXPORTED_TARGETS})
+
+add_library(roam_semantic_octomap_nodelets
+  src/ros/semantic_cloud_nodelet.cpp
+  src/ros/semantic_mapping_nodelet.cpp
+)
+target_link_libraries(roam_semantic_octomap_nodelets roam_semantic_octomap_ros)
+install(TARGETS roam_semantic_octomap_ros roam_semantic_octomap_nodelets
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})

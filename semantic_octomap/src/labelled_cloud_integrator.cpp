@@ -118,6 +118,18 @@ InsertionReport LabelledCloudIntegrator::integrate(SemanticOcTree& tree, const L
       continue;
     }
     const uint16_t label = cloud.labels[i];
+    if (label == kFreeClassId) {
+      // Class 0 is free space (Sec. 3.2): a ray that saw nothing up to p, e.g. a
+      // pixel without depth return; it clears space but marks no end point.
+      if (!(limited && (p - origin).norm() > max_range)) {
+        ++report.free_rays;
+        castFreeRay(tree, origin, p);
+      } else {
+        ++report.clipped;
+        castFreeRay(tree, origin, origin + (p - origin).normalized() * static_cast<float>(max_range));
+      }
+      continue;
+    }
     if (!palette.contains(label)) {
       ++report.skipped_unknown_class;
       continue;

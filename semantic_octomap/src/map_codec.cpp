@@ -79,18 +79,36 @@ std::vector<uint8_t> MapCodec::encode(const SemanticOcTree& tree, const MapEncod
   return out;
 }
 
-MapCodec::Decoded MapCodec::decode(const uint8_t* data, size_t size, const MapDecodeLimits& limits) {
-  Decoded map;
+namespace {
+
+struct OuterHeader {
+  bool compressed, delta;
+  uint32_t body_size;
+};
+
+OuterHeader readOuterHeader(const uint8_t* data, size_t size) {
   ByteReader outer(data, size, "MapCodec header");
   if (outer.u32() != kMagic) fail("not a ROAM semantic map payload (bad magic)");
   const uint16_t version = outer.u16();
-  if (version != kVersion) fail("unsupported codec version " + std::to_string(version));
+  if (version != MapCodec::kVersion) fail("unsupported codec version " + std::to_string(version));
   const uint8_t flags = outer.u8();
   if (flags & ~3u) fail("unknown flags " + std::to_string(flags));
-  map.compressed = flags & 1;
-  map.delta = flags & 2;
   outer.u8();
-  map.body_size = outer.u32();
+  return {(flags & 1) != 0, (flags & 2) != 0, outer.u32()};
+}
+
+}  // namespace
+
+uint32_t MapCodec::declaredBodySize(const std::vector<uint8_t>& payload) {
+  return readOuterHeader(payload.data(), payload.size()).body_size;
+}
+
+MapCodec::Decoded MapCodec::decode(const uint8_t* data, size_t size, const MapDecodeLimits& limits) {
+  Decoded map;
+  const OuterHeader header = readOuterHeader(data, size);
+  map.compressed = header.compressed;
+  map.delta = header.delta;
+  map.body_size = header.body_size;
   if (map.body_size > limits.max_body_bytes)
     fail("declared body of " + std::to_string(map.body_size) + " bytes exceeds the limit of " +
          std::to_string(limits.max_body_bytes));

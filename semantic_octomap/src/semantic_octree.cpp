@@ -169,6 +169,45 @@ void SemanticOcTree::updateInnerRecurs(SemanticOcTreeNode* node, unsigned depth)
   fuseChildren(node);
 }
 
+size_t SemanticOcTree::clearToFree(const octomap::point3d& min, const octomap::point3d& max) {
+  if (root == nullptr) return 0;
+  size_changed = true;
+  return clearRecurs(root, 0, octomap::point3d(0, 0, 0), min, max);
+}
+
+size_t SemanticOcTree::clearRecurs(SemanticOcTreeNode* node, unsigned depth, const octomap::point3d& centre,
+                                   const octomap::point3d& min, const octomap::point3d& max) {
+  const float half = static_cast<float>(getNodeSize(depth) / 2.0);
+  bool inside = true;
+  for (int a = 0; a < 3; ++a) {
+    if (centre(a) + half <= min(a) || centre(a) - half >= max(a)) return 0;  // disjoint
+    inside = inside && centre(a) - half >= min(a) && centre(a) + half <= max(a);
+  }
+  if (depth == tree_depth) {
+    // A finest voxel on the border counts as inside when its centre is.
+    inside = true;
+    for (int a = 0; a < 3; ++a) inside = inside && centre(a) >= min(a) && centre(a) <= max(a);
+  }
+  if (inside) {
+    for (unsigned i = 0; i < 8; ++i)
+      if (nodeChildExists(node, i)) deleteNodeChild(node, i);
+    node->setSemantics(SemanticLogOdds(model_.sensor.clamp_min));
+    return 1;
+  }
+  if (depth == tree_depth) return 0;
+  if (!nodeHasChildren(node)) expandNode(node);
+  size_t cleared = 0;
+  const float quarter = half / 2.0f;
+  for (unsigned i = 0; i < 8; ++i) {
+    if (!nodeChildExists(node, i)) continue;
+    const octomap::point3d child(centre.x() + (i & 1 ? quarter : -quarter), centre.y() + (i & 2 ? quarter : -quarter),
+                                 centre.z() + (i & 4 ? quarter : -quarter));
+    cleared += clearRecurs(getNodeChild(node, i), depth + 1, child, min, max);
+  }
+  if (!pruneNode(node)) fuseChildren(node);
+  return cleared;
+}
+
 bool SemanticOcTree::isNodeCollapsible(const SemanticOcTreeNode* node) const {
   // Sec. 3.4: 8 children, none with children, all with equal multi-class log-odds.
   if (!nodeChildExists(node, 0)) return false;

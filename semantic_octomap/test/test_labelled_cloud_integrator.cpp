@@ -30,17 +30,16 @@ TEST(LabelledCloudIntegrator, SkipsAndCountsBadPoints) {
   cloud.push_back(point3d(0.0f, inf, 0.0f), 2);
   cloud.push_back(point3d(0.0f, 0.0f, -inf), 2);
   cloud.push_back(point3d(1e7f, 0.0f, 0.0f), 2);  // beyond the key range at 0.1 m
-  cloud.push_back(point3d(0.0f, 1.0f, 0.0f), 0);  // 0 is free space, not a class
   cloud.push_back(point3d(0.0f, 1.0f, 0.0f), 9);  // not in the palette
   cloud.push_back(point3d(0.0f, 2.0f, 0.0f), 3);
   LabelledCloudIntegrator integrator(InsertionOptions{InsertionMode::kExact, -1.0});
   const InsertionReport r = integrator.integrate(tree, cloud, point3d(0, 0, 0));
-  EXPECT_EQ(r.points, 8u);
+  EXPECT_EQ(r.points, 7u);
   EXPECT_EQ(r.inserted, 2u);
   EXPECT_EQ(r.skipped_nonfinite, 3u);
   EXPECT_EQ(r.skipped_out_of_bounds, 1u);
-  EXPECT_EQ(r.skipped_unknown_class, 2u);
-  EXPECT_EQ(r.skipped(), 6u);
+  EXPECT_EQ(r.skipped_unknown_class, 1u);
+  EXPECT_EQ(r.skipped(), 5u);
   EXPECT_EQ(r.occupied_voxels, 2u);
   EXPECT_EQ(tree.search(1.0, 0.0, 0.0)->semantics(), afterHits(tree, {1}));
   EXPECT_EQ(tree.search(0.0, 2.0, 0.0)->semantics(), afterHits(tree, {3}));
@@ -111,6 +110,22 @@ TEST_P(BothModes, MaxRangeClipsToAFreeRay) {
   EXPECT_EQ(tree.search(6.05, 0.05, 0.05), nullptr);
   ASSERT_NE(tree.search(3.05, 0.05, 0.05), nullptr);
   EXPECT_LT(tree.search(3.05, 0.05, 0.05)->getLogOdds(), 0.0f);
+}
+
+TEST_P(BothModes, ClassZeroIsAFreeRay) {
+  SemanticOcTree tree(test::makeOptions(2, 2, 0.2));
+  LabelledCloud cloud;
+  cloud.push_back(point3d(2.05f, 0.05f, 0.05f), kFreeClassId);
+  cloud.push_back(point3d(0.05f, 9.05f, 0.05f), kFreeClassId);  // beyond max range: clipped
+  LabelledCloudIntegrator integrator(InsertionOptions{GetParam(), 5.0});
+  const InsertionReport r = integrator.integrate(tree, cloud, point3d(0.05f, 0.05f, 0.05f));
+  EXPECT_EQ(r.free_rays, 1u);
+  EXPECT_EQ(r.clipped, 1u);
+  EXPECT_EQ(r.occupied_voxels, 0u);
+  EXPECT_EQ(r.free_voxels, 10u + 25u - 1u);  // x: voxels 0..9; y: 0..24 up to 5 m; the origin voxel once
+  EXPECT_EQ(tree.search(2.05, 0.05, 0.05), nullptr);  // the end itself is not observed
+  EXPECT_LT(tree.search(1.85, 0.05, 0.05)->getLogOdds(), 0.0f);
+  EXPECT_LT(tree.search(0.05, 4.85, 0.05)->getLogOdds(), 0.0f);
 }
 
 INSTANTIATE_TEST_SUITE_P(Modes, BothModes, ::testing::Values(InsertionMode::kExact, InsertionMode::kFast),

@@ -10,8 +10,9 @@
 
 namespace roam {
 
-/// A range-category observation set (Def. 1) in the map frame: end points with
-/// their class ids and, optionally, colours (empty vector = no colour).
+/// A range-category observation set (Def. 1): end points with their class ids and,
+/// optionally, colours (empty vector = no colour). Class 0 marks a free ray.
+/// LabelledCloudIntegrator takes it in the map frame.
 struct LabelledCloud {
   std::vector<octomap::point3d> points;
   std::vector<uint16_t> labels;

@@ -34,11 +34,12 @@ struct InsertionOptions {
 /// What happened to the points of one cloud.
 struct InsertionReport {
   size_t points = 0;              ///< points in the cloud
-  size_t inserted = 0;            ///< points that updated the map (hit or clipped free ray)
+  size_t inserted = 0;            ///< labelled end points used (hit, or clipped to a free ray)
+  size_t free_rays = 0;           ///< points labelled 0 (free space): free ray, no end point
   size_t clipped = 0;             ///< beyond max_range: free ray only
   size_t skipped_nonfinite = 0;   ///< NaN / inf coordinates
   size_t skipped_out_of_bounds = 0;  ///< outside the octree's key range
-  size_t skipped_unknown_class = 0;  ///< class id not in the palette (incl. 0)
+  size_t skipped_unknown_class = 0;  ///< class id neither 0 nor in the palette
   size_t free_voxels = 0;         ///< voxels updated as free
   size_t occupied_voxels = 0;     ///< voxels updated as occupied
   bool sensor_origin_valid = true;   ///< false: the whole cloud was dropped
@@ -49,7 +50,8 @@ struct InsertionReport {
 /// Inserts labelled clouds into a SemanticOcTree (Sec. 3.4): rays are cast with
 /// OctoMap's computeRayKeys, free keys are deduplicated, occupied wins over free and
 /// every voxel is updated exactly once per cloud. A voxel hit by several points takes
-/// their majority label (ties: the smallest class id) and their mean colour.
+/// their majority label (ties: the smallest class id) and their mean colour. A point
+/// labelled 0 (kFreeClassId) is a free ray only: the sensor saw free space up to it.
 /// Keeps its scratch buffers between clouds; not thread-safe.
 class LabelledCloudIntegrator {
  public:

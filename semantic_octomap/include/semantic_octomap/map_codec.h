@@ -57,6 +57,9 @@ class MapCodec {
 
   /// All leaves of the tree.
   static std::vector<uint8_t> encode(const SemanticOcTree& tree, const MapEncodeOptions& options);
+  /// The body size an encoded payload declares (its size once decompressed);
+  /// throws std::runtime_error when the header is missing or malformed.
+  static uint32_t declaredBodySize(const std::vector<uint8_t>& payload);
   /// Parses and validates a message payload on its own (sizes, depth, keys aligned
   /// to their depth, leaves not overlapping, class ids in the sender's palette,
   /// finite numbers). Throws std::runtime_error with a description.

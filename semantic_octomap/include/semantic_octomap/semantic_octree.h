@@ -68,6 +68,11 @@ class SemanticOcTree : public octomap::OccupancyOcTreeBase<SemanticOcTreeNode> {
   void integrateMiss(const octomap::OcTreeKey& key);
   void integrateHit(const octomap::OcTreeKey& key, uint16_t class_id);
 
+  /// Sets every known voxel inside the axis-aligned box [min, max] to saturated free
+  /// space (as octomap_server's clear_bbx); leaves crossing the box border are split,
+  /// unknown space stays unknown. Returns the number of nodes set free.
+  size_t clearToFree(const octomap::point3d& min, const octomap::point3d& max);
+
   /// Recomputes every inner node (value = max child, semantics by Alg. 2). Needed
   /// only after occupancy-only updates through the OccupancyOcTreeBase API.
   void updateInnerOccupancy();
@@ -107,6 +112,8 @@ class SemanticOcTree : public octomap::OccupancyOcTreeBase<SemanticOcTreeNode> {
   void applyObservation(SemanticOcTreeNode* leaf, const VoxelObservation& obs) const;
   void fuseChildren(SemanticOcTreeNode* node) const;
   void updateInnerRecurs(SemanticOcTreeNode* node, unsigned depth);
+  size_t clearRecurs(SemanticOcTreeNode* node, unsigned depth, const octomap::point3d& centre,
+                     const octomap::point3d& min, const octomap::point3d& max);
   void readNodesRecurs(std::istream& s, SemanticOcTreeNode* node, unsigned depth);
 
   SemanticOcTreeOptions options_;

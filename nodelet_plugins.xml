@@ -1,0 +1,8 @@
+<library path="lib/libroam_semantic_octomap_nodelets">
+  <class name="roam/SemanticCloud" type="roam::SemanticCloudNodelet" base_class_type="nodelet::Nodelet">
+    <description>Depth image + label image (+ RGB) + camera_info to a labelled PointCloud2 (x y z rgb label).</description>
+  </class>
+  <class name="roam/SemanticMapping" type="roam::SemanticMappingNodelet" base_class_type="nodelet::Nodelet">
+    <description>Labelled clouds and tf to a semantic octree; publishes map, markers, projected map and statistics.</description>
+  </class>
+</library>

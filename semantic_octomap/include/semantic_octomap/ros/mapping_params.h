@@ -1,0 +1,43 @@
+#ifndef SEMANTIC_OCTOMAP_ROS_MAPPING_PARAMS_H
+#define SEMANTIC_OCTOMAP_ROS_MAPPING_PARAMS_H
+
+#include <ros/node_handle.h>
+
+#include <string>
+#include <vector>
+
+#include "semantic_octomap/grid_projection.h"
+#include "semantic_octomap/labelled_cloud_integrator.h"
+#include "semantic_octomap/semantic_octree.h"
+
+namespace roam {
+
+/// Everything roam/SemanticMapping reads from its private parameters, with the
+/// defaults of the core library and DESIGN §4.
+struct MappingParams {
+  std::string world_frame = "world";
+  std::string robot_id;  ///< default: the node's namespace without slashes
+  SemanticOcTreeOptions map;
+  InsertionOptions insertion{InsertionMode::kFast, 10.0};
+  GridProjectionOptions projection;
+  bool colour_by_height = false;  ///< ~marker_colour: "class" or "height"
+  double publish_rate = 1.0;      ///< [Hz]
+  double tf_timeout = 0.5;        ///< [s] a cloud waits at most this long for its transform
+  bool compress_map = true;
+  int queue_size = 5;
+
+  /// Reads ~world_frame, ~robot_id, ~resolution, ~num_stored_classes,
+  /// ~insertion_mode, ~max_range, ~sensor_model/{phi_minus, phi_plus, psi_plus,
+  /// clamp_min, clamp_max, prior_occupancy}, ~classes, ~traversable_classes,
+  /// ~projection_min_z, ~projection_max_z, ~marker_colour, ~publish_rate,
+  /// ~tf_timeout, ~compress_map, ~queue_size. Throws std::invalid_argument naming the
+  /// parameter when one is malformed or out of range.
+  static MappingParams fromRos(const ros::NodeHandle& private_nh);
+};
+
+/// ~classes: a list of {id: int, name: string, colour: [r, g, b]}.
+ClassPalette paletteFromParam(const ros::NodeHandle& private_nh, const std::string& name);
+
+}  // namespace roam
+
+#endif

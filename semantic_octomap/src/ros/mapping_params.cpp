@@ -1,0 +1,122 @@
+#include "semantic_octomap/ros/mapping_params.h"
+
+#include <ros/this_node.h>
+
+#include <stdexcept>
+
+namespace roam {
+namespace {
+
+[[noreturn]] void bad(const std::string& param, const std::string& why) {
+  throw std::invalid_argument("parameter ~" + param + ": " + why);
+}
+
+int asInt(XmlRpc::XmlRpcValue& v, const std::string& what) {
+  if (v.getType() != XmlRpc::XmlRpcValue::TypeInt) bad(what, "expected an integer");
+  return static_cast<int>(v);
+}
+
+uint16_t classId(XmlRpc::XmlRpcValue& v, const std::string& what) {
+  const int id = asInt(v, what);
+  if (id < 1 || id > 65535) bad(what, "class ids are 1..65535, got " + std::to_string(id));
+  return static_cast<uint16_t>(id);
+}
+
+std::string defaultRobotId() {
+  std::string ns = ros::this_node::getNamespace();
+  while (!ns.empty() && ns.front() == '/') ns.erase(ns.begin());
+  return ns;
+}
+
+}  // namespace
+
+ClassPalette paletteFromParam(const ros::NodeHandle& nh, const std::string& name) {
+  XmlRpc::XmlRpcValue list;
+  if (!nh.getParam(name, list)) return ClassPalette();
+  if (list.getType() != XmlRpc::XmlRpcValue::TypeArray || list.size() == 0)
+    bad(name, "expected a non-empty list of {id, name, colour}");
+  std::vector<SemanticClass> classes;
+  for (int i = 0; i < list.size(); ++i) {
+    XmlRpc::XmlRpcValue& entry = list[i];
+    const std::string where = name + "[" + std::to_string(i) + "]";
+    if (entry.getType() != XmlRpc::XmlRpcValue::TypeStruct || !entry.hasMember("id") || !entry.hasMember("name"))
+      bad(where, "expected {id: int, name: string, colour: [r, g, b]}");
+    SemanticClass c;
+    c.id = classId(entry["id"], where + ".id");
+    if (entry["name"].getType() != XmlRpc::XmlRpcValue::TypeString) bad(where + ".name", "expected a string");
+    c.name = static_cast<std::string>(entry["name"]);
+    if (entry.hasMember("colour")) {
+      XmlRpc::XmlRpcValue& rgb = entry["colour"];
+      if (rgb.getType() != XmlRpc::XmlRpcValue::TypeArray || rgb.size() != 3) bad(where + ".colour", "expected [r, g, b]");
+      uint8_t* channel[3] = {&c.colour.r, &c.colour.g, &c.colour.b};
+      for (int k = 0; k < 3; ++k) {
+        const int value = asInt(rgb[k], where + ".colour");
+        if (value < 0 || value > 255) bad(where + ".colour", "channels are 0..255");
+        *channel[k] = static_cast<uint8_t>(value);
+      }
+    }
+    classes.push_back(c);
+  }
+  try {
+    return ClassPalette(classes);
+  } catch (const std::invalid_argument& e) {
+    bad(name, e.what());
+  }
+}
+
+MappingParams MappingParams::fromRos(const ros::NodeHandle& nh) {
+  MappingParams p;
+  nh.param("world_frame", p.world_frame, p.world_frame);
+  nh.param("robot_id", p.robot_id, defaultRobotId());
+  nh.param("resolution", p.map.resolution, p.map.resolution);
+  nh.param("num_stored_classes", p.map.num_stored_classes, p.map.num_stored_classes);
+  std::string mode;
+  nh.param("insertion_mode", mode, std::string("fast"));
+  try {
+    p.insertion.mode = insertionModeFromString(mode);
+  } catch (const std::invalid_argument& e) {
+    bad("insertion_mode", e.what());
+  }
+  nh.param("max_range", p.insertion.max_range, p.insertion.max_range);
+
+  SemanticSensorModel& s = p.map.sensor_model;
+  nh.param("sensor_model/phi_minus", s.phi_minus, s.phi_minus);
+  nh.param("sensor_model/phi_plus", s.phi_plus, s.phi_plus);
+  nh.param("sensor_model/psi_plus", s.psi_plus, s.psi_plus);
+  nh.param("sensor_model/clamp_min", s.clamp_min, s.clamp_min);
+  nh.param("sensor_model/clamp_max", s.clamp_max, s.clamp_max);
+  nh.param("sensor_model/prior_occupancy", s.prior_occupancy, s.prior_occupancy);
+  p.map.palette = paletteFromParam(nh, "classes");
+  try {
+    p.map.validate();
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("map parameters: ") + e.what());
+  }
+
+  std::vector<int> traversable;
+  nh.param("traversable_classes", traversable, traversable);
+  for (int id : traversable) {
+    if (!p.map.palette.contains(static_cast<uint16_t>(id)) || id < 1 || id > 65535)
+      bad("traversable_classes", "class " + std::to_string(id) + " is not in ~classes");
+    p.projection.traversable_classes.push_back(static_cast<uint16_t>(id));
+  }
+  nh.param("projection_min_z", p.projection.min_z, p.projection.min_z);
+  nh.param("projection_max_z", p.projection.max_z, p.projection.max_z);
+  if (!(p.projection.min_z < p.projection.max_z)) bad("projection_min_z", "must be below ~projection_max_z");
+
+  std::string colour;
+  nh.param("marker_colour", colour, std::string("class"));
+  if (colour != "class" && colour != "height") bad("marker_colour", "'class' or 'height', got '" + colour + "'");
+  p.colour_by_height = colour == "height";
+  nh.param("publish_rate", p.publish_rate, p.publish_rate);
+  if (!(p.publish_rate > 0.0)) bad("publish_rate", "must be positive");
+  nh.param("tf_timeout", p.tf_timeout, p.tf_timeout);
+  if (!(p.tf_timeout >= 0.0)) bad("tf_timeout", "must not be negative");
+  nh.param("compress_map", p.compress_map, p.compress_map);
+  nh.param("queue_size", p.queue_size, p.queue_size);
+  if (p.queue_size < 1) bad("queue_size", "must be at least 1");
+  if (p.world_frame.empty()) bad("world_frame", "must not be empty");
+  return p;
+}
+
+}  // namespace roam

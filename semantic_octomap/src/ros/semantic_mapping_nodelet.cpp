@@ -1,0 +1,367 @@
+// roam/SemanticMapping: labelled clouds + tf -> semantic octree; publishes the map,
+// rviz markers, a 2-D traversability grid and statistics; serves reset / save /
+// load / clear_bbx / get_map. A thin adapter: the mapping is roam_semantic_octomap's.
+#include <nav_msgs/OccupancyGrid.h>
+#include <nodelet/nodelet.h>
+#include <pluginlib/class_list_macros.hpp>
+#include <ros/ros.h>
+#include <roam/BoundingBoxQuery.h>
+#include <roam/GetSemanticOctomap.h>
+#include <roam/LoadMap.h>
+#include <roam/MapStats.h>
+#include <roam/SaveMap.h>
+#include <roam/SemanticOctomap.h>
+#include <sensor_msgs/PointCloud2.h>
+#include <std_srvs/Empty.h>
+#include <tf2_eigen/tf2_eigen.h>
+#include <tf2_ros/buffer.h>
+#include <tf2_ros/transform_listener.h>
+#include <visualization_msgs/MarkerArray.h>
+
+#include <cstdio>
+#include <deque>
+#include <fstream>
+#include <memory>
+#include <mutex>
+
+#include "semantic_octomap/map_codec.h"
+#include "semantic_octomap/map_statistics.h"
+#include "semantic_octomap/occupied_cells.h"
+#include "semantic_octomap/ros/cloud_conversion.h"
+#include "semantic_octomap/ros/mapping_params.h"
+
+namespace roam {
+
+class SemanticMappingNodelet : public nodelet::Nodelet {
+ private:
+  /// A cloud waiting for its transform (what tf2_ros::MessageFilter does, plus a
+  /// timeout: a cloud whose transform has not come within ~tf_timeout is dropped
+  /// with an error instead of waiting for the queue to overflow).
+  struct PendingCloud {
+    sensor_msgs::PointCloud2ConstPtr msg;
+    LabelledCloud cloud;
+    ros::WallTime arrival;
+  };
+
+  void onInit() override {
+    ros::NodeHandle& nh = getNodeHandle();
+    ros::NodeHandle& pnh = getPrivateNodeHandle();
+    try {
+      params_ = MappingParams::fromRos(pnh);
+    } catch (const std::invalid_argument& e) {
+      NODELET_FATAL("%s", e.what());
+      throw;
+    }
+    tree_ = std::make_unique<SemanticOcTree>(params_.map);
+    integrator_ = std::make_unique<LabelledCloudIntegrator>(params_.insertion);
+    tf_listener_ = std::make_unique<tf2_ros::TransformListener>(tf_buffer_, nh);
+
+    map_pub_ = nh.advertise<roam::SemanticOctomap>("semantic_octomap", 1, true);
+    markers_pub_ = nh.advertise<visualization_msgs::MarkerArray>("occupied_cells_vis_array", 1, true);
+    grid_pub_ = nh.advertise<nav_msgs::OccupancyGrid>("projected_map", 1, true);
+    stats_pub_ = nh.advertise<roam::MapStats>("map_stats", 1, true);
+    cloud_sub_ = nh.subscribe("semantic_cloud", params_.queue_size, &SemanticMappingNodelet::onCloud, this);
+    services_ = {pnh.advertiseService("reset", &SemanticMappingNodelet::onReset, this),
+                 pnh.advertiseService("save_map", &SemanticMappingNodelet::onSave, this),
+                 pnh.advertiseService("load_map", &SemanticMappingNodelet::onLoad, this),
+                 pnh.advertiseService("clear_bbx", &SemanticMappingNodelet::onClearBox, this),
+                 pnh.advertiseService("get_map", &SemanticMappingNodelet::onGetMap, this)};
+    tf_timer_ = nh.createWallTimer(ros::WallDuration(0.02), [this](const ros::WallTimerEvent&) {
+      std::lock_guard<std::mutex> lock(mutex_);
+      processPending();
+    });
+    publish_timer_ = nh.createWallTimer(ros::WallDuration(1.0 / params_.publish_rate),
+                                        [this](const ros::WallTimerEvent&) { publishIfChanged(); });
+    NODELET_INFO("semantic mapping of '%s' in frame '%s': %.2f m voxels, %d classes, K_s = %d, %s insertion",
+                 params_.robot_id.c_str(), params_.world_frame.c_str(), params_.map.resolution,
+                 params_.map.palette.size(), params_.map.num_stored_classes,
+                 params_.insertion.mode == InsertionMode::kFast ? "fast" : "exact");
+  }
+
+  void onCloud(const sensor_msgs::PointCloud2ConstPtr& msg) {
+    PendingCloud pending{msg, {}, ros::WallTime::now()};
+    try {
+      pending.cloud = fromPointCloud2(*msg);
+    } catch (const std::invalid_argument& e) {
+      std::lock_guard<std::mutex> lock(mutex_);
+      drop("cloud dropped: %s (frame '%s')", e.what(), msg->header.frame_id.c_str());
+      return;
+    }
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (pending_.size() >= static_cast<size_t>(params_.queue_size)) {
+      drop("cloud dropped: %zu clouds already wait for transforms into '%s'", pending_.size(),
+           params_.world_frame.c_str());
+      pending_.pop_front();
+    }
+    pending_.push_back(std::move(pending));
+    processPending();
+  }
+
+  /// Inserts the waiting clouds, in order, as their transforms become available.
+  void processPending() {
+    while (!pending_.empty()) {
+      PendingCloud& front = pending_.front();
+      const std_msgs::Header& header = front.msg->header;
+      std::string error;
+      if (tf_buffer_.canTransform(params_.world_frame, header.frame_id, header.stamp, &error)) {
+        insert(front);
+      } else if ((ros::WallTime::now() - front.arrival).toSec() >= params_.tf_timeout) {
+        drop("cloud dropped: no transform from '%s' to '%s' at t = %.3f within %.2f s: %s", header.frame_id.c_str(),
+             params_.world_frame.c_str(), header.stamp.toSec(), params_.tf_timeout, error.c_str());
+      } else {
+        return;  // keep the order: later clouds wait behind this one
+      }
+      pending_.pop_front();
+    }
+  }
+
+  void insert(PendingCloud& pending) {
+    const std_msgs::Header& header = pending.msg->header;
+    const Eigen::Isometry3d sensor_to_world =
+        tf2::transformToEigen(tf_buffer_.lookupTransform(params_.world_frame, header.frame_id, header.stamp));
+    for (octomap::point3d& p : pending.cloud.points) {
+      const Eigen::Vector3d w = sensor_to_world * Eigen::Vector3d(p.x(), p.y(), p.z());
+      p = octomap::point3d(static_cast<float>(w.x()), static_cast<float>(w.y()), static_cast<float>(w.z()));
+    }
+    const Eigen::Vector3d origin = sensor_to_world.translation();
+    const ros::WallTime start = ros::WallTime::now();
+    const InsertionReport report = integrator_->integrate(
+        *tree_, pending.cloud, octomap::point3d(static_cast<float>(origin.x()), static_cast<float>(origin.y()),
+                                                static_cast<float>(origin.z())));
+    const double insert_ms = (ros::WallTime::now() - start).toSec() * 1e3;
+    if (!report.sensor_origin_valid) {
+      drop("cloud dropped: sensor origin (%.1f, %.1f, %.1f) is outside the map", origin.x(), origin.y(), origin.z());
+      return;
+    }
+    if (report.skipped() > 0)
+      NODELET_WARN_THROTTLE(5.0, "cloud in '%s': skipped %zu non-finite, %zu out-of-bounds points and %zu with a class "
+                                 "not in ~classes (of %zu)",
+                            header.frame_id.c_str(), report.skipped_nonfinite, report.skipped_out_of_bounds,
+                            report.skipped_unknown_class, report.points);
+    ++stats_.clouds_inserted;
+    stats_.points_skipped += report.skipped();
+    stats_.last_insert_ms = insert_ms;
+    total_insert_ms_ += insert_ms;
+    total_latency_ms_ += (ros::Time::now() - header.stamp).toSec() * 1e3;
+    stats_.header.stamp = header.stamp;
+    mapChanged();
+  }
+
+  /// Logs why a cloud was dropped (throttled) and counts it; the caller holds mutex_.
+  template <class... Args>
+  void drop(const char* format, Args... args) {
+    NODELET_ERROR_THROTTLE(1.0, format, args...);
+    ++stats_.clouds_dropped;
+  }
+
+  void mapChanged() { ++stats_.map_version; }
+
+  // --- Publishing ------------------------------------------------------------------
+
+  void publishIfChanged() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (stats_.map_version == published_version_ && published_once_) return;
+    published_version_ = stats_.map_version;
+    published_once_ = true;
+    const ros::Time now = ros::Time::now();
+    map_pub_.publish(mapMessage(now));
+    markers_pub_.publish(markers(now));
+    grid_pub_.publish(grid(now));
+    stats_pub_.publish(statistics(now));
+  }
+
+  roam::SemanticOctomap mapMessage(const ros::Time& stamp) const {
+    roam::SemanticOctomap msg;
+    msg.header.stamp = stamp;
+    msg.header.frame_id = params_.world_frame;
+    msg.robot_id = params_.robot_id;
+    msg.map_version = stats_.map_version;
+    msg.resolution = tree_->getResolution();
+    msg.num_stored_classes = static_cast<uint8_t>(tree_->model().num_stored_classes);
+    msg.codec = MapCodec::kName;
+    msg.is_delta = false;
+    MapEncodeOptions options;
+    options.compress = params_.compress_map;
+    msg.data = MapCodec::encode(*tree_, options);
+    msg.uncompressed_size = MapCodec::declaredBodySize(msg.data);
+    return msg;
+  }
+
+  visualization_msgs::MarkerArray markers(const ros::Time& stamp) const {
+    const auto cells = occupiedCellsByDepth(*tree_);
+    double min_z = 0.0, max_z = 1.0, x, y;
+    if (tree_->size() > 0) {
+      tree_->getMetricMin(x, y, min_z);
+      tree_->getMetricMax(x, y, max_z);
+    }
+    visualization_msgs::MarkerArray array;
+    for (size_t depth = 0; depth < cells.size(); ++depth) {
+      visualization_msgs::Marker m;
+      m.header.frame_id = params_.world_frame;
+      m.header.stamp = stamp;
+      m.ns = "occupied_cells";
+      m.id = static_cast<int>(depth);
+      m.type = visualization_msgs::Marker::CUBE_LIST;
+      m.action = cells[depth].empty() ? visualization_msgs::Marker::DELETE : visualization_msgs::Marker::ADD;
+      m.pose.orientation.w = 1.0;
+      m.scale.x = m.scale.y = m.scale.z = tree_->getNodeSize(static_cast<unsigned>(depth));
+      m.color.a = 1.0f;
+      for (const OccupiedCell& c : cells[depth]) {
+        geometry_msgs::Point p;
+        p.x = c.centre.x();
+        p.y = c.centre.y();
+        p.z = c.centre.z();
+        m.points.push_back(p);
+        const Rgb rgb = params_.colour_by_height ? heightColour(p.z, min_z, max_z) : tree_->palette().colourOf(c.class_id);
+        std_msgs::ColorRGBA colour;
+        colour.r = rgb.r / 255.0f;
+        colour.g = rgb.g / 255.0f;
+        colour.b = rgb.b / 255.0f;
+        colour.a = 1.0f;
+        m.colors.push_back(colour);
+      }
+      array.markers.push_back(std::move(m));
+    }
+    return array;
+  }
+
+  nav_msgs::OccupancyGrid grid(const ros::Time& stamp) const {
+    const OccupancyGrid2D g = projectToGrid(*tree_, params_.projection);
+    nav_msgs::OccupancyGrid msg;
+    msg.header.stamp = stamp;
+    msg.header.frame_id = params_.world_frame;
+    msg.info.map_load_time = stamp;
+    msg.info.resolution = static_cast<float>(g.resolution);
+    msg.info.width = static_cast<uint32_t>(g.width);
+    msg.info.height = static_cast<uint32_t>(g.height);
+    msg.info.origin.position.x = g.origin_x;
+    msg.info.origin.position.y = g.origin_y;
+    msg.info.origin.orientation.w = 1.0;
+    msg.data = g.cells;
+    return msg;
+  }
+
+  roam::MapStats statistics(const ros::Time& stamp) {
+    const MapStatistics s = computeStatistics(*tree_);
+    roam::MapStats msg = stats_;
+    if (msg.header.stamp.isZero()) msg.header.stamp = stamp;
+    msg.header.frame_id = params_.world_frame;
+    msg.robot_id = params_.robot_id;
+    msg.leaves = static_cast<uint32_t>(s.leaves);
+    msg.inner_nodes = static_cast<uint32_t>(s.inner_nodes);
+    msg.memory_bytes = s.memory_bytes;
+    msg.normalised_entropy = s.normalised_entropy;
+    if (msg.clouds_inserted > 0) {
+      msg.mean_insert_ms = total_insert_ms_ / msg.clouds_inserted;
+      msg.mean_latency_ms = total_latency_ms_ / msg.clouds_inserted;
+    }
+    return msg;
+  }
+
+  // --- Services --------------------------------------------------------------------
+
+  bool onReset(std_srvs::Empty::Request&, std_srvs::Empty::Response&) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    tree_->clear();
+    mapChanged();
+    NODELET_INFO("map reset");
+    return true;
+  }
+
+  bool onSave(roam::SaveMap::Request& req, roam::SaveMap::Response& res) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    // Written under a temporary name and renamed: a crash never leaves half a map.
+    const std::string temporary = req.path + ".tmp";
+    {
+      std::ofstream file(temporary, std::ios::binary | std::ios::trunc);
+      if (!file || !tree_->write(file) || !file.flush()) {
+        res.success = false;
+        res.message = "cannot write '" + temporary + "'";
+        std::remove(temporary.c_str());
+        NODELET_ERROR("save_map: %s", res.message.c_str());
+        return true;
+      }
+    }
+    if (std::rename(temporary.c_str(), req.path.c_str()) != 0) {
+      res.success = false;
+      res.message = "cannot rename '" + temporary + "' to '" + req.path + "'";
+      std::remove(temporary.c_str());
+      NODELET_ERROR("save_map: %s", res.message.c_str());
+      return true;
+    }
+    res.success = true;
+    res.message = "saved " + std::to_string(tree_->getNumLeafNodes()) + " leaves to '" + req.path + "'";
+    NODELET_INFO("save_map: %s", res.message.c_str());
+    return true;
+  }
+
+  bool onLoad(roam::LoadMap::Request& req, roam::LoadMap::Response& res) {
+    std::unique_ptr<SemanticOcTree> loaded;
+    try {
+      loaded = SemanticOcTree::readFile(req.path);
+      const SemanticOcTreeOptions& o = loaded->options();
+      if (o.resolution != params_.map.resolution || !o.palette.sameIds(params_.map.palette) ||
+          o.num_stored_classes != params_.map.num_stored_classes)
+        throw std::runtime_error("the file's map (resolution " + std::to_string(o.resolution) + " m, " +
+                                 std::to_string(o.palette.size()) + " classes, K_s " +
+                                 std::to_string(o.num_stored_classes) + ") does not match this node's parameters");
+    } catch (const std::exception& e) {
+      res.success = false;
+      res.message = std::string("map kept, load failed: ") + e.what();
+      NODELET_ERROR("load_map '%s': %s", req.path.c_str(), res.message.c_str());
+      return true;
+    }
+    std::lock_guard<std::mutex> lock(mutex_);
+    // The node's sensor model stays in force for what is inserted from now on.
+    std::vector<uint8_t> bytes = MapCodec::encode(*loaded, MapEncodeOptions{false, 0, false});
+    tree_->clear();
+    MapCodec::apply(MapCodec::decode(bytes), *tree_);
+    mapChanged();
+    res.success = true;
+    res.message = "loaded " + std::to_string(tree_->getNumLeafNodes()) + " leaves from '" + req.path + "'";
+    NODELET_INFO("load_map: %s", res.message.c_str());
+    return true;
+  }
+
+  bool onClearBox(roam::BoundingBoxQuery::Request& req, roam::BoundingBoxQuery::Response& res) {
+    const octomap::point3d min(req.min.x, req.min.y, req.min.z), max(req.max.x, req.max.y, req.max.z);
+    for (int a = 0; a < 3; ++a)
+      if (!std::isfinite(min(a)) || !std::isfinite(max(a)) || !(min(a) < max(a))) {
+        res.success = false;
+        res.message = "min must be below max on every axis, and both finite";
+        return true;
+      }
+    std::lock_guard<std::mutex> lock(mutex_);
+    const size_t cleared = tree_->clearToFree(min, max);
+    mapChanged();
+    res.success = true;
+    res.message = "set " + std::to_string(cleared) + " nodes free";
+    return true;
+  }
+
+  bool onGetMap(roam::GetSemanticOctomap::Request&, roam::GetSemanticOctomap::Response& res) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    res.map = mapMessage(ros::Time::now());
+    return true;
+  }
+
+  MappingParams params_;
+  std::mutex mutex_;  ///< the tree, the pending clouds and the statistics
+  std::unique_ptr<SemanticOcTree> tree_;
+  std::unique_ptr<LabelledCloudIntegrator> integrator_;
+  tf2_ros::Buffer tf_buffer_;
+  std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
+  std::deque<PendingCloud> pending_;
+  ros::Subscriber cloud_sub_;
+  ros::Publisher map_pub_, markers_pub_, grid_pub_, stats_pub_;
+  std::vector<ros::ServiceServer> services_;
+  ros::WallTimer tf_timer_, publish_timer_;
+  roam::MapStats stats_;
+  double total_insert_ms_ = 0.0, total_latency_ms_ = 0.0;
+  uint64_t published_version_ = 0;
+  bool published_once_ = false;
+};
+
+}  // namespace roam
+
+PLUGINLIB_EXPORT_CLASS(roam::SemanticMappingNodelet, nodelet::Nodelet)
