@@ -17,6 +17,7 @@
 
 #include "semantic_octomap/depth_projection.h"
 #include "semantic_octomap/ros/cloud_conversion.h"
+#include "semantic_octomap/ros/reason_throttle.h"
 
 namespace roam {
 
@@ -94,13 +95,15 @@ class SemanticCloudNodelet : public nodelet::Nodelet {
       if (!camera_frame_.empty()) header.frame_id = camera_frame_;
       cloud_pub_.publish(toPointCloud2(cloud, header));
     } catch (const std::invalid_argument& e) {
-      NODELET_ERROR_THROTTLE(1.0, "images at t = %.3f dropped: %s (depth '%s' %ux%u, labels '%s' %ux%u)",
-                             depth->header.stamp.toSec(), e.what(), depth->encoding.c_str(), depth->width,
-                             depth->height, labels->encoding.c_str(), labels->width, labels->height);
+      if (log_throttle_.shouldLog(e.what()))
+        NODELET_ERROR("images at t = %.3f dropped: %s (depth '%s' %ux%u, labels '%s' %ux%u)",
+                      depth->header.stamp.toSec(), e.what(), depth->encoding.c_str(), depth->width, depth->height,
+                      labels->encoding.c_str(), labels->width, labels->height);
     }
   }
 
   DepthProjectionOptions options_;
+  ReasonThrottle log_throttle_;
   std::string camera_frame_;
   ros::Publisher cloud_pub_;
   message_filters::Subscriber<Image> depth_sub_, labels_sub_, rgb_sub_;

@@ -29,6 +29,7 @@
 #include "semantic_octomap/occupied_cells.h"
 #include "semantic_octomap/ros/cloud_conversion.h"
 #include "semantic_octomap/ros/mapping_params.h"
+#include "semantic_octomap/ros/reason_throttle.h"
 
 namespace roam {
 
@@ -56,9 +57,15 @@ class SemanticMappingNodelet : public nodelet::Nodelet {
     integrator_ = std::make_unique<LabelledCloudIntegrator>(params_.insertion);
     tf_listener_ = std::make_unique<tf2_ros::TransformListener>(tf_buffer_, nh);
 
-    map_pub_ = nh.advertise<roam::SemanticOctomap>("semantic_octomap", 1, true);
-    markers_pub_ = nh.advertise<visualization_msgs::MarkerArray>("occupied_cells_vis_array", 1, true);
-    grid_pub_ = nh.advertise<nav_msgs::OccupancyGrid>("projected_map", 1, true);
+    // The map views are built only while someone listens; a new listener gets the
+    // current map at the next publication even if the map has not changed.
+    const ros::SubscriberStatusCallback on_connect = [this](const ros::SingleSubscriberPublisher&) {
+      std::lock_guard<std::mutex> lock(mutex_);
+      republish_ = true;
+    };
+    map_pub_ = nh.advertise<roam::SemanticOctomap>("semantic_octomap", 1, on_connect, {}, {}, true);
+    markers_pub_ = nh.advertise<visualization_msgs::MarkerArray>("occupied_cells_vis_array", 1, on_connect, {}, {}, true);
+    grid_pub_ = nh.advertise<nav_msgs::OccupancyGrid>("projected_map", 1, on_connect, {}, {}, true);
     stats_pub_ = nh.advertise<roam::MapStats>("map_stats", 1, true);
     cloud_sub_ = nh.subscribe("semantic_cloud", params_.queue_size, &SemanticMappingNodelet::onCloud, this);
     services_ = {pnh.advertiseService("reset", &SemanticMappingNodelet::onReset, this),
@@ -84,12 +91,12 @@ class SemanticMappingNodelet : public nodelet::Nodelet {
       pending.cloud = fromPointCloud2(*msg);
     } catch (const std::invalid_argument& e) {
       std::lock_guard<std::mutex> lock(mutex_);
-      drop("cloud dropped: %s (frame '%s')", e.what(), msg->header.frame_id.c_str());
+      drop(e.what(), "cloud dropped: %s (frame '%s')", e.what(), msg->header.frame_id.c_str());
       return;
     }
     std::lock_guard<std::mutex> lock(mutex_);
     if (pending_.size() >= static_cast<size_t>(params_.queue_size)) {
-      drop("cloud dropped: %zu clouds already wait for transforms into '%s'", pending_.size(),
+      drop("queue", "cloud dropped: %zu clouds already wait for transforms into '%s'", pending_.size(),
            params_.world_frame.c_str());
       pending_.pop_front();
     }
@@ -106,7 +113,7 @@ class SemanticMappingNodelet : public nodelet::Nodelet {
       if (tf_buffer_.canTransform(params_.world_frame, header.frame_id, header.stamp, &error)) {
         insert(front);
       } else if ((ros::WallTime::now() - front.arrival).toSec() >= params_.tf_timeout) {
-        drop("cloud dropped: no transform from '%s' to '%s' at t = %.3f within %.2f s: %s", header.frame_id.c_str(),
+        drop("tf " + header.frame_id, "cloud dropped: no transform from '%s' to '%s' at t = %.3f within %.2f s: %s", header.frame_id.c_str(),
              params_.world_frame.c_str(), header.stamp.toSec(), params_.tf_timeout, error.c_str());
       } else {
         return;  // keep the order: later clouds wait behind this one
@@ -130,7 +137,7 @@ class SemanticMappingNodelet : public nodelet::Nodelet {
                                                 static_cast<float>(origin.z())));
     const double insert_ms = (ros::WallTime::now() - start).toSec() * 1e3;
     if (!report.sensor_origin_valid) {
-      drop("cloud dropped: sensor origin (%.1f, %.1f, %.1f) is outside the map", origin.x(), origin.y(), origin.z());
+      drop("origin", "cloud dropped: sensor origin (%.1f, %.1f, %.1f) is outside the map", origin.x(), origin.y(), origin.z());
       return;
     }
     if (report.skipped() > 0)
@@ -147,11 +154,12 @@ class SemanticMappingNodelet : public nodelet::Nodelet {
     mapChanged();
   }
 
-  /// Logs why a cloud was dropped (throttled) and counts it; the caller holds mutex_.
+  /// Counts a dropped cloud and logs why, at most once a second for each reason, so
+  /// one flood of bad clouds cannot hide another problem. The caller holds mutex_.
   template <class... Args>
-  void drop(const char* format, Args... args) {
-    NODELET_ERROR_THROTTLE(1.0, format, args...);
+  void drop(const std::string& reason, const char* format, Args... args) {
     ++stats_.clouds_dropped;
+    if (log_throttle_.shouldLog(reason)) NODELET_ERROR(format, args...);
   }
 
   void mapChanged() { ++stats_.map_version; }
@@ -160,13 +168,14 @@ class SemanticMappingNodelet : public nodelet::Nodelet {
 
   void publishIfChanged() {
     std::lock_guard<std::mutex> lock(mutex_);
-    if (stats_.map_version == published_version_ && published_once_) return;
+    if (stats_.map_version == published_version_ && published_once_ && !republish_) return;
     published_version_ = stats_.map_version;
     published_once_ = true;
+    republish_ = false;
     const ros::Time now = ros::Time::now();
-    map_pub_.publish(mapMessage(now));
-    markers_pub_.publish(markers(now));
-    grid_pub_.publish(grid(now));
+    if (map_pub_.getNumSubscribers() > 0) map_pub_.publish(mapMessage(now));
+    if (markers_pub_.getNumSubscribers() > 0) markers_pub_.publish(markers(now));
+    if (grid_pub_.getNumSubscribers() > 0) grid_pub_.publish(grid(now));
     stats_pub_.publish(statistics(now));
   }
 
@@ -357,9 +366,11 @@ class SemanticMappingNodelet : public nodelet::Nodelet {
   std::vector<ros::ServiceServer> services_;
   ros::WallTimer tf_timer_, publish_timer_;
   roam::MapStats stats_;
+  ReasonThrottle log_throttle_;
   double total_insert_ms_ = 0.0, total_latency_ms_ = 0.0;
   uint64_t published_version_ = 0;
   bool published_once_ = false;
+  bool republish_ = false;  ///< a listener connected since the last publication
 };
 
 }  // namespace roam
