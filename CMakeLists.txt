@@ -16,11 +16,13 @@ find_package(catkin REQUIRED COMPONENTS
   message_generation
   nav_msgs
   nodelet
+  rosbag
   roscpp
   sensor_msgs
   std_msgs
   std_srvs
   tf2_eigen
+  tf2_msgs
   tf2_ros
   visualization_msgs
 )
@@ -46,3 +48,6 @@ if(CATKIN_ENABLE_TESTING)
 endif()
 
 add_subdirectory(semantic_octomap)
+
+# Integration tests (rostest, recorded bags) and the bag generator.
+add_subdirectory(test)

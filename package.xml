@@ -35,6 +35,11 @@
   <test_depend>rosunit</test_depend>
   <test_depend>rostest</test_depend>
   <test_depend>gtest</test_depend>
+  <!-- test/: the bag generator and the mapping rostest -->
+  <build_depend>rosbag</build_depend>
+  <build_depend>tf2_msgs</build_depend>
+  <test_depend>rosbag</test_depend>
+  <test_depend>tf2_msgs</test_depend>
   <export>
     <nodelet plugin="${prefix}/nodelet_plugins.xml"/>
   </export>

@@ -25,8 +25,14 @@ target_include_directories(roam_semantic_octomap PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}/include ${OCTOMAP_INCLUDE_DIRS})
 target_link_libraries(roam_semantic_octomap PUBLIC ${OCTOMAP_LIBRARIES} PRIVATE PkgConfig::ZSTD BZip2::BZip2)
 
+# Analytic labelled-box scenes rendered by a pinhole camera (ROS-free), shared by the
+# benchmark, the bag generator and the mapping rostest (#include "tools/synthetic_scene.h").
+add_library(roam_synthetic_scene STATIC tools/synthetic_scene.cpp)
+target_include_directories(roam_synthetic_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(roam_synthetic_scene PUBLIC roam_semantic_octomap)
+
 add_executable(bench_mapping tools/bench_mapping.cpp)
-target_link_libraries(bench_mapping roam_semantic_octomap)
+target_link_libraries(bench_mapping roam_semantic_octomap roam_synthetic_scene)
 set_target_properties(bench_mapping PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
 
 install(TARGETS roam_semantic_octomap bench_mapping

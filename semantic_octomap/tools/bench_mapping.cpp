@@ -9,11 +9,11 @@
 //      origin), every point labelled class 1, inserted at 0.1 m and 0.2 m:
 //      semantic `exact` against insertPointCloud(discretize = false) and semantic
 //      `fast` against insertPointCloud(discretize = true), no max range;
-//  (b) a synthetic labelled 640x480 depth stream of a street (10 frames, 6 classes,
-//      range noise, 5% wrong labels) fused at 0.2 m with a 10 m max range. Its maps
-//      are timed and sized, not compared: with six classes a leaf's occupancy is the
-//      log-sum of per-class log-odds, each clamped alone, so it rightly differs from
-//      OcTree's single clamped value.
+//  (b) a synthetic labelled 640x480 depth stream of a street (tools/synthetic_scene;
+//      10 frames, 6 classes, range noise, 5% wrong labels) fused at 0.2 m with a
+//      10 m max range. Its maps are timed and sized, not compared: with six classes a
+//      leaf's occupancy is the log-sum of per-class log-odds, each clamped alone, so
+//      it rightly differs from OcTree's single clamped value.
 // Prints one `name: value` line per figure, then the targets and whether each is
 // met. Exits 1 if the one-class maps differ (or the scan is missing), 0 otherwise:
 // a missed speed target is a result, not a failure.
@@ -27,7 +27,6 @@
 #include <cstdlib>
 #include <exception>
 #include <filesystem>
-#include <limits>
 #include <memory>
 #include <random>
 #include <sstream>
@@ -37,12 +36,15 @@
 #include "semantic_octomap/labelled_cloud_integrator.h"
 #include "semantic_octomap/semantic_octree.h"
 #include "semantic_octomap/xyz_scan_file.h"
+#include "tools/synthetic_scene.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 using octomap::point3d;
 using roam::InsertionMode;
+namespace synthetic = roam::synthetic;
+namespace street = roam::synthetic::street;
 
 // Odd, so that the median is a measured value; it discards an outlier such as a
 // first run slowed by page faults.
@@ -190,101 +192,10 @@ ScanResult benchmarkScan(const Scan& scan, double resolution, InsertionMode mode
 
 // --- (b) The synthetic labelled depth stream ----------------------------------------
 
-enum StreetClass : uint16_t { kRoad = 1, kSidewalk, kBuilding, kCar, kVegetation, kPole };
-
-roam::ClassPalette streetPalette() {
-  // Cityscapes colours, for display only.
-  return roam::ClassPalette({{kRoad, "road", {128, 64, 128}},
-                             {kSidewalk, "sidewalk", {244, 35, 232}},
-                             {kBuilding, "building", {70, 70, 70}},
-                             {kCar, "car", {0, 0, 142}},
-                             {kVegetation, "vegetation", {107, 142, 35}},
-                             {kPole, "pole", {153, 153, 153}}});
-}
-constexpr int kStreetClasses = 6;
-
-struct Box {
-  point3d lo, hi;
-  uint16_t class_id;
-};
-
-// A street along +x (z up), narrow enough that most of the image lies within the
-// max range, as for an RGB-D camera: road, raised sidewalks, buildings of varying
-// height on both sides with alleys between them, one closing the street ahead,
-// parked cars, trees and poles. Sky and the far end give the clipped rays.
-std::vector<Box> makeStreet() {
-  std::vector<Box> street{{{-10, -3, -0.2f}, {12, 3, 0}, kRoad},
-                          {{-10, 3, -0.2f}, {12, 5, 0.15f}, kSidewalk},
-                          {{-10, -5, -0.2f}, {12, -3, 0.15f}, kSidewalk},
-                          {{12, -11, 0}, {18, 11, 9}, kBuilding}};
-  for (int i = 0; i < 5; ++i) {
-    const float x = -10.0f + 8.0f * i;
-    const float left_height = 6.0f + 3.0f * (i % 3), right_height = 7.0f + 2.5f * ((i + 1) % 3);
-    street.push_back({{x, 5, 0}, {x + 7.5f, 11, left_height}, kBuilding});
-    street.push_back({{x + 1.0f, -11, 0}, {x + 8.0f, -5, right_height}, kBuilding});
-  }
-  for (int i = 0; i < 4; ++i) {
-    const float x = 1.0f + 5.0f * i;
-    const float y = i % 2 ? 1.4f : -3.0f;  // parked on alternating sides
-    street.push_back({{x, y, 0}, {x + 4.2f, y + 1.6f, 1.5f}, kCar});
-  }
-  for (int i = 0; i < 6; ++i) {
-    const float x = 2.0f + 4.0f * i;
-    const float y = i % 2 ? 4.0f : -4.0f;
-    street.push_back({{x - 0.15f, y - 0.15f, 0}, {x + 0.15f, y + 0.15f, 2.2f}, kVegetation});  // trunk
-    street.push_back({{x - 0.9f, y - 0.9f, 2.2f}, {x + 0.9f, y + 0.9f, 4.0f}, kVegetation});   // crown
-    street.push_back({{x + 2.0f, -y * 0.85f - 0.1f, 0}, {x + 2.2f, -y * 0.85f + 0.1f, 4.5f}, kPole});
-  }
-  return street;
-}
-
-struct Hit {
-  double range = std::numeric_limits<double>::infinity();
-  uint16_t class_id = 0;
-};
-
-// Slab test against every box; the nearest entry wins. The camera is never inside
-// a box, so the entry distance is the visible surface.
-Hit castRay(const std::vector<Box>& scene, const point3d& origin, const point3d& direction) {
-  const double inverse[3] = {1.0 / direction.x(), 1.0 / direction.y(), 1.0 / direction.z()};
-  Hit nearest;
-  for (const Box& box : scene) {
-    double enter = 0.0, leave = nearest.range;
-    for (int axis = 0; axis < 3 && enter <= leave; ++axis) {
-      const double t0 = (box.lo(axis) - origin(axis)) * inverse[axis];
-      const double t1 = (box.hi(axis) - origin(axis)) * inverse[axis];
-      enter = std::max(enter, std::min(t0, t1));
-      leave = std::min(leave, std::max(t0, t1));
-    }
-    if (enter <= leave && enter < nearest.range) nearest = {enter, box.class_id};
-  }
-  return nearest;
-}
-
-struct Camera {
-  static constexpr int kWidth = 640, kHeight = 480;
-  static constexpr double kFx = 525.0, kFy = 525.0, kCx = 319.5, kCy = 239.5;
-  point3d position;
-  double yaw;  ///< heading about +z; the optical axis is horizontal
-
-  /// Unit world-frame ray of pixel (u, v): optical frame x right, y down, z forward.
-  point3d ray(int u, int v) const {
-    const double right = (u - kCx) / kFx, down = (v - kCy) / kFy;
-    const double c = std::cos(yaw), s = std::sin(yaw);
-    const point3d forward(c, s, 0), left(-s, c, 0), up(0, 0, 1);
-    return (forward - left * right - up * down).normalized();
-  }
-};
-
 struct Frame {
   point3d origin;
   octomap::Pointcloud points;    ///< world frame, for OcTree
   roam::LabelledCloud labelled;  ///< the same points with their labels
-};
-
-struct StreamNoise {
-  double range_sigma = 0.1;     ///< [m], along the ray
-  double mislabel_rate = 0.05;  ///< labels replaced uniformly by another class
 };
 
 constexpr double kStreamMaxRange = 10.0;
@@ -293,33 +204,31 @@ constexpr double kStreamMaxRange = 10.0;
 constexpr double kBeyondMaxRange = 12.0;
 // Any palette class will do for those (the integrator drops unknown classes before
 // it clips); the label of a clipped ray is never used.
-constexpr uint16_t kClippedRayLabel = kRoad;
+constexpr uint16_t kClippedRayLabel = street::kRoad;
 
-uint16_t otherClass(uint16_t class_id, std::mt19937& rng) {
-  std::uniform_int_distribution<int> offset(1, kStreetClasses - 1);
-  return static_cast<uint16_t>(1 + (class_id - 1 + offset(rng)) % kStreetClasses);
-}
-
-Frame renderFrame(const std::vector<Box>& scene, const Camera& camera, const StreamNoise& noise, std::mt19937& rng) {
-  std::normal_distribution<double> range_noise(0.0, noise.range_sigma);
-  std::bernoulli_distribution mislabel(noise.mislabel_rate);
+// The street scene (synthetic_scene) seen by a 640x480 camera with range noise
+// (0.1 m, along the ray) and 5% labels replaced uniformly by another class.
+Frame renderFrame(const synthetic::Scene& scene, const synthetic::CameraPose& pose, std::mt19937& rng) {
+  const synthetic::Intrinsics camera = street::camera();
+  synthetic::RenderOptions options;
+  options.max_range = kStreamMaxRange;
+  options.noise.range_sigma = 0.1;
+  options.noise.mislabel_rate = 0.05;
+  options.noise.classes = street::classIds();
+  const synthetic::Rendering image = synthetic::render(scene, camera, pose, options, rng);
   Frame frame;
-  frame.origin = camera.position;
-  const size_t pixels = Camera::kWidth * Camera::kHeight;
+  frame.origin = pose.position;
+  const size_t pixels = static_cast<size_t>(camera.width) * camera.height;
   frame.points.reserve(pixels);
   frame.labelled.points.reserve(pixels);
   frame.labelled.labels.reserve(pixels);
-  for (int v = 0; v < Camera::kHeight; ++v)
-    for (int u = 0; u < Camera::kWidth; ++u) {
-      const point3d direction = camera.ray(u, v);
-      const Hit hit = castRay(scene, camera.position, direction);
-      double range = kBeyondMaxRange;
-      uint16_t label = kClippedRayLabel;
-      if (hit.range <= kStreamMaxRange) {
-        range = hit.range + range_noise(rng);
-        label = mislabel(rng) ? otherClass(hit.class_id, rng) : hit.class_id;
-      }
-      const point3d end = camera.position + direction * static_cast<float>(range);
+  for (int v = 0; v < camera.height; ++v)
+    for (int u = 0; u < camera.width; ++u) {
+      const size_t i = image.index(u, v);
+      const bool returned = image.range[i] > 0.0f;
+      const float range = returned ? image.range[i] : static_cast<float>(kBeyondMaxRange);
+      const uint16_t label = returned ? image.labels[i] : kClippedRayLabel;
+      const point3d end = pose.position + pose.pixelRay(camera, u, v) * range;
       frame.points.push_back(end);
       frame.labelled.push_back(end, label);
     }
@@ -328,13 +237,13 @@ Frame renderFrame(const std::vector<Box>& scene, const Camera& camera, const Str
 
 // The camera drives down the middle of the street at 0.5 m per frame, panning gently.
 std::vector<Frame> renderStream(int frames) {
-  const std::vector<Box> scene = makeStreet();
+  const synthetic::Scene scene = street::makeScene();
   std::mt19937 rng(20240611);  // fixed: the same stream on every run
   std::vector<Frame> stream;
   stream.reserve(frames);  // Pointcloud cannot move: growing would copy every frame
   for (int i = 0; i < frames; ++i) {
-    const Camera camera{point3d(0.5f * i, 0.0f, 1.5f), 0.25 * std::sin(0.8 * i)};
-    stream.push_back(renderFrame(scene, camera, StreamNoise(), rng));
+    const auto pose = synthetic::CameraPose::fromYawPitch(point3d(0.5f * i, 0.0f, 1.5f), 0.25 * std::sin(0.8 * i));
+    stream.push_back(renderFrame(scene, pose, rng));
   }
   return stream;
 }
@@ -353,7 +262,7 @@ struct StreamResult {
 StreamResult benchmarkStream(const std::vector<Frame>& stream, double resolution, InsertionMode mode) {
   roam::SemanticOcTreeOptions options;
   options.resolution = resolution;
-  options.palette = streetPalette();
+  options.palette = street::palette();
   const bool discretize = mode == InsertionMode::kFast;
   std::unique_ptr<roam::SemanticOcTree> semantic;
   std::unique_ptr<octomap::OcTree> octree;

@@ -1,0 +1,22 @@
+# Integration tests of the package (rostest with recorded bags) and the generator of
+# those bags. Added by the top-level CMakeLists.txt after every component.
+get_filename_component(ROAM_REPOSITORY_DIR ${CMAKE_CURRENT_SOURCE_DIR}/.. REALPATH)
+
+# rosrun roam make_mapping_bag [output.bag]: writes test/bags/mapping_room.bag (the
+# office room of semantic_octomap/tools/synthetic_scene.h seen from a turning robot).
+add_executable(make_mapping_bag tools/make_mapping_bag.cpp)
+target_include_directories(make_mapping_bag PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(make_mapping_bag roam_synthetic_scene ${catkin_LIBRARIES})
+target_compile_definitions(make_mapping_bag PRIVATE ROAM_REPOSITORY_DIR="${ROAM_REPOSITORY_DIR}")
+set_target_properties(make_mapping_bag PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
+install(TARGETS make_mapping_bag RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  find_package(rostest REQUIRED)
+  # launch/mapping.launch with both nodelets, fed with test/bags/mapping_room.bag.
+  add_rostest_gtest(roam_mapping_test mapping.test mapping_test.cpp)
+  target_include_directories(roam_mapping_test PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(roam_mapping_test ${catkin_LIBRARIES} roam_semantic_octomap roam_synthetic_scene)
+  target_compile_definitions(roam_mapping_test PRIVATE ROAM_REPOSITORY_DIR="${ROAM_REPOSITORY_DIR}")
+  add_dependencies(roam_mapping_test ${roam_EXPORTED_TARGETS})
+endif()
