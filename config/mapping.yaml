@@ -16,12 +16,12 @@ semantic_mapping:               # roam/SemanticMapping: labelled clouds + tf2 ->
   num_stored_classes: 3         # K_s, most likely classes stored per voxel (besides "others")
   insertion_mode: fast          # "fast" (end points grouped per voxel) or "exact" (per point)
   max_range: 10.0               # [m] rays are cut here (the end point is then not a hit)
-  sensor_model:                 # inverse sensor model, log-odds increments (roam::SemanticSensorModel)
-    phi_minus: -0.4054651       # miss: every class += phi_minus (logit 0.4)
-    phi_plus: -0.1527021        # hit: every class += phi_plus (logit 0.7 - psi_plus)
-    psi_plus: 1.0               # hit labelled y: class y += psi_plus as well
-    clamp_min: -2.000028        # lower log-odds clamp (probability 0.1192)
-    clamp_max: 3.511031         # upper log-odds clamp (probability 0.971)
+  sensor_model:                 # inverse sensor model (roam::SemanticSensorModel, eq. 3.7)
+    prob_hit: 0.7               # occupancy of the cell at a ray's end point
+    prob_miss: 0.4              # occupancy of a cell a ray passes through
+    label_confidence: 0.8       # probability that an end point is of its labelled class
+    clamp_min: -2.000028        # lower log-odds clamp of every class (probability 0.1192)
+    clamp_max: 3.511031         # upper log-odds clamp of every class (probability 0.971)
     prior_occupancy: 0.5        # occupancy probability of unknown space and new voxels (h_0)
   projection_min_z: -0.5        # [m] lowest voxel centre height that projected_map considers
   projection_max_z: 2.0         # [m] highest voxel centre height that projected_map considers

@@ -76,3 +76,10 @@ target_link_libraries(roam_semantic_octomap_nodelets roam_semantic_octomap_ros)
 install(TARGETS roam_semantic_octomap_ros roam_semantic_octomap_nodelets
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+
+# The pipeline benchmark: roslaunch roam bench_mapping.launch
+add_executable(bench_mapping_node tools/bench_mapping_node.cpp)
+target_link_libraries(bench_mapping_node roam_semantic_octomap_ros roam_synthetic_scene)
+add_dependencies(bench_mapping_node ${roam_EXPORTED_TARGETS})
+set_target_properties(bench_mapping_node PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
+install(TARGETS bench_mapping_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

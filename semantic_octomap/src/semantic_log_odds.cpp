@@ -76,21 +76,21 @@ float SemanticLogOdds::occupancyLogOdds() const {
 }
 
 void SemanticLogOdds::clampAndSort(const SemanticModel& model) {
-  const float lo = model.sensor.clamp_min, hi = model.sensor.clamp_max;
+  const float lo = model.clamp_min, hi = model.clamp_max;
   for (int i = 0; i < size_; ++i) entries_[i].log_odds = clampTo(entries_[i].log_odds, lo, hi);
   if (others_ != kEmpty) others_ = clampTo(others_, lo, hi);
   sortEntries(entries_.get(), size_);
 }
 
 void SemanticLogOdds::integrateMiss(const SemanticModel& model) {
-  const float phi = model.sensor.phi_minus;
+  const float phi = model.phi_minus;
   for (int i = 0; i < size_; ++i) entries_[i].log_odds += phi;
   if (others_ != kEmpty) others_ += phi;
   clampAndSort(model);
 }
 
 void SemanticLogOdds::integrateHit(uint16_t class_id, const SemanticModel& model) {
-  const SemanticSensorModel& s = model.sensor;
+  const SemanticModel& s = model;
   for (int i = 0; i < size_; ++i) {
     if (entries_[i].class_id != class_id) continue;
     // Alg. 1 line 4: the observed class is stored; update with phi+ + E_{y+1} psi+.

@@ -20,8 +20,7 @@ constexpr uint16_t kParameterVersion = 1;
 void SemanticOcTreeOptions::validate() const {
   if (!(resolution > 0.0) || !std::isfinite(resolution))
     throw std::invalid_argument("SemanticOcTreeOptions: resolution must be positive");
-  SemanticModel model{sensor_model, palette.size(), num_stored_classes};
-  model.validate();
+  SemanticModel::make(sensor_model, palette.size(), num_stored_classes);
 }
 
 SemanticOcTree::StaticMemberInitializer SemanticOcTree::semantic_octree_member_init_;
@@ -50,15 +49,15 @@ void SemanticOcTree::setOptions(const SemanticOcTreeOptions& options) {
     throw std::logic_error("SemanticOcTree::setOptions: the tree is not empty (clear() it first)");
   options.validate();
   options_ = options;
-  model_ = SemanticModel{options.sensor_model, options.palette.size(), options.num_stored_classes};
+  model_ = SemanticModel::make(options.sensor_model, options.palette.size(), options.num_stored_classes);
   prior_ = SemanticLogOdds(options.sensor_model.priorLogOdds());
   if (options.resolution != resolution) setResolution(options.resolution);
   // Keep OctoMap's own parameters coherent for its queries and early aborts.
   const SemanticSensorModel& s = options.sensor_model;
   setClampingThresMin(1.0 / (1.0 + std::exp(-s.clamp_min)));
   setClampingThresMax(1.0 / (1.0 + std::exp(-s.clamp_max)));
-  setProbMiss(1.0 / (1.0 + std::exp(-s.phi_minus)));
-  setProbHit(1.0 / (1.0 + std::exp(-(s.phi_plus + s.psi_plus))));
+  setProbMiss(s.prob_miss);
+  setProbHit(s.prob_hit);
 }
 
 void SemanticOcTree::integrateMiss(const octomap::OcTreeKey& key) {
@@ -191,7 +190,7 @@ size_t SemanticOcTree::clearRecurs(SemanticOcTreeNode* node, unsigned depth, con
   if (inside) {
     for (unsigned i = 0; i < 8; ++i)
       if (nodeChildExists(node, i)) deleteNodeChild(node, i);
-    node->setSemantics(SemanticLogOdds(model_.sensor.clamp_min));
+    node->setSemantics(SemanticLogOdds(model_.clamp_min));
     return 1;
   }
   if (depth == tree_depth) return 0;
@@ -237,7 +236,7 @@ void SemanticOcTree::updateNodeLogOdds(SemanticOcTreeNode* node, const float& up
   SemanticLogOdds shifted = node->semantics();
   ClassLogOdds entries[SemanticModel::kMaxStoredClasses];
   int n = 0;
-  const float lo = model_.sensor.clamp_min, hi = model_.sensor.clamp_max;
+  const float lo = model_.clamp_min, hi = model_.clamp_max;
   for (const ClassLogOdds& e : shifted) entries[n++] = {e.class_id, std::min(hi, std::max(lo, e.log_odds + update))};
   float others = shifted.others();
   if (others != SemanticLogOdds::kEmpty) others = std::min(hi, std::max(lo, others + update));
@@ -292,9 +291,9 @@ std::ostream& SemanticOcTree::writeData(std::ostream& s) const {
   w.u16(kParameterVersion);
   w.u8(static_cast<uint8_t>(options_.num_stored_classes));
   const SemanticSensorModel& m = options_.sensor_model;
-  w.f32(m.phi_minus);
-  w.f32(m.phi_plus);
-  w.f32(m.psi_plus);
+  w.f64(m.prob_hit);
+  w.f64(m.prob_miss);
+  w.f64(m.label_confidence);
   w.f32(m.clamp_min);
   w.f32(m.clamp_max);
   w.f64(m.prior_occupancy);
@@ -332,9 +331,9 @@ std::istream& SemanticOcTree::readData(std::istream& s) {
   SemanticOcTreeOptions o;
   o.resolution = resolution;
   o.num_stored_classes = r.u8();
-  o.sensor_model.phi_minus = r.f32();
-  o.sensor_model.phi_plus = r.f32();
-  o.sensor_model.psi_plus = r.f32();
+  o.sensor_model.prob_hit = r.f64();
+  o.sensor_model.prob_miss = r.f64();
+  o.sensor_model.label_confidence = r.f64();
   o.sensor_model.clamp_min = r.f32();
   o.sensor_model.clamp_max = r.f32();
   o.sensor_model.prior_occupancy = r.f64();

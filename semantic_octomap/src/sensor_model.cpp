@@ -6,25 +6,17 @@
 namespace roam {
 
 void SemanticSensorModel::validate() const {
-  auto finite = [](const char* name, double v) {
-    if (!std::isfinite(v))
-      throw std::invalid_argument(std::string("SemanticSensorModel: ") + name + " is not finite");
+  auto probability = [](const char* name, double p, double lo, double hi) {
+    if (!(p > lo && p < hi))
+      throw std::invalid_argument(std::string("SemanticSensorModel: ") + name + " must lie in (" + std::to_string(lo) +
+                                  ", " + std::to_string(hi) + ")");
   };
-  finite("phi_minus", phi_minus);
-  finite("phi_plus", phi_plus);
-  finite("psi_plus", psi_plus);
-  finite("clamp_min", clamp_min);
-  finite("clamp_max", clamp_max);
-  if (!(clamp_min < clamp_max))
-    throw std::invalid_argument("SemanticSensorModel: clamp_min must be below clamp_max");
-  if (!(prior_occupancy > 0.0 && prior_occupancy < 1.0))
-    throw std::invalid_argument("SemanticSensorModel: prior_occupancy must lie in (0, 1)");
-  if (!(phi_minus < 0.0f))
-    throw std::invalid_argument("SemanticSensorModel: phi_minus must be negative (a miss lowers occupancy)");
-  if (!(phi_plus + psi_plus > 0.0f))
-    throw std::invalid_argument("SemanticSensorModel: phi_plus + psi_plus must be positive");
-  if (!(psi_plus > 0.0f))
-    throw std::invalid_argument("SemanticSensorModel: psi_plus must be positive");
+  probability("prob_hit", prob_hit, 0.5, 1.0);
+  probability("prob_miss", prob_miss, 0.0, 0.5);
+  probability("label_confidence", label_confidence, 0.0, 1.0);
+  probability("prior_occupancy", prior_occupancy, 0.0, 1.0);
+  if (!std::isfinite(clamp_min) || !std::isfinite(clamp_max) || !(clamp_min < clamp_max))
+    throw std::invalid_argument("SemanticSensorModel: clamp_min must be finite and below clamp_max");
 }
 
 }  // namespace roam

@@ -12,21 +12,19 @@
 namespace roam {
 namespace {
 
+// The default inverse model (p_hit 0.7, p_miss 0.4, label confidence c = 0.8, prior
+// 0.5) as increments for K = 5 classes (semantic_model.h): phi+ = logit 0.7 +
+// log((1 - c) K / (K - 1)), psi+ = log(c (K - 1) / (1 - c)).
 const double kPhiMinus = std::log(0.4 / 0.6);
-const double kHit = std::log(0.7 / 0.3);  // phi+ + psi+
-const double kPsi = 1.0;
-const double kPhiPlus = kHit - kPsi;
+const double kLogitHit = std::log(0.7 / 0.3);
+const double kPhiPlus = kLogitHit + std::log(0.2 * 5 / 4);
+const double kHit = kPhiPlus + std::log(0.8 * 4 / 0.2);  // phi+ + psi+ for K = 5
 // octomap::OcTree's default clamps (p = 0.1192, 0.971).
 const double kMin = std::log(0.1192 / 0.8808);
 const double kMax = std::log(0.971 / 0.029);
 constexpr double kTol = 1e-5;
 
-SemanticModel model(int K, int Ks) {
-  SemanticModel m;
-  m.num_classes = K;
-  m.num_stored_classes = Ks;
-  return m;
-}
+SemanticModel model(int K, int Ks) { return SemanticModel::make(SemanticSensorModel(), K, Ks); }
 
 void expectEntry(const SemanticLogOdds& s, int i, uint16_t id, double log_odds) {
   ASSERT_LT(i, s.size());
@@ -40,13 +38,32 @@ double lse(std::initializer_list<double> v) {
   return std::log(sum);
 }
 
-TEST(SemanticLogOdds, DefaultsAreOctomapDefaults) {
-  const SemanticSensorModel s;
-  EXPECT_NEAR(s.phi_minus, kPhiMinus, 1e-6);
-  EXPECT_NEAR(s.phi_plus + s.psi_plus, kHit, 1e-6);
-  EXPECT_NEAR(s.clamp_min, kMin, 1e-6);
-  EXPECT_NEAR(s.clamp_max, kMax, 1e-6);
+TEST(SemanticModel, IncrementsFromTheInverseModel) {
+  const SemanticModel one = model(1, 3);  // one class: octomap::OcTree's hit and miss
+  EXPECT_NEAR(one.phi_minus, kPhiMinus, 1e-6);
+  EXPECT_NEAR(one.phi_plus + one.psi_plus, kLogitHit, 1e-6);
+  EXPECT_NEAR(one.clamp_min, kMin, 1e-6);
+  EXPECT_NEAR(one.clamp_max, kMax, 1e-6);
+  const SemanticModel five = model(5, 3);
+  EXPECT_NEAR(five.phi_plus, kPhiPlus, 1e-6);
+  EXPECT_NEAR(five.phi_plus + five.psi_plus, kHit, 1e-6);
+  EXPECT_NEAR(five.phi_minus, kPhiMinus, 1e-6);
   EXPECT_EQ(SemanticLogOdds().occupancyLogOdds(), 0.0f);
+  // A label must say more than a guess among K classes.
+  SemanticSensorModel guess;
+  guess.label_confidence = 0.2;
+  EXPECT_THROW(SemanticModel::make(guess, 5, 3), std::invalid_argument);
+  EXPECT_NO_THROW(SemanticModel::make(guess, 6, 3));
+}
+
+// A first hit on a new voxel raises its occupancy by logit(p_hit) whatever the
+// palette size, as eq. (3.5) with h_0 spread over K classes demands.
+TEST(SemanticLogOdds, FirstHitRaisesOccupancyAsOctomapForAnyPaletteSize) {
+  for (int K : {1, 2, 3, 7, 20, 150}) {
+    SemanticLogOdds s;
+    s.integrateHit(1, model(K, 3));
+    EXPECT_NEAR(s.occupancyLogOdds(), kLogitHit, 1e-5) << "K = " << K;
+  }
 }
 
 // K = 5 classes, K_s = 3, prior h_0: occupancy 0.5 spread over the 5 classes.
@@ -63,8 +80,9 @@ TEST(SemanticLogOdds, Algorithm1FirstHitFromPrior) {
 }
 
 // The values below follow Alg. 1 line by line (worked in double precision outside
-// this code base): classes 2, 4, 3 enter the top 3, `others` reaches its clamp, and
-// class 5 first joins `others` (line 11) and then pushes class 3 out.
+// this code base): class 2 saturates at the upper clamp and `others` at the lower,
+// classes 4 and 3 enter the top 3, and class 5 first joins `others` (line 11), then
+// enters the top 3 and pushes class 2 out.
 TEST(SemanticLogOdds, Algorithm1HandDerivedSequence) {
   const SemanticModel m = model(5, 3);
   struct Step {
@@ -73,19 +91,20 @@ TEST(SemanticLogOdds, Algorithm1HandDerivedSequence) {
     double others;
   };
   const std::vector<Step> steps = {
-      {2, {{2, -0.7621401f}}, -0.3758457},
-      {2, {{2, 0.0851578f}}, -0.5285478},
-      {2, {{2, 0.9324557f}}, -0.6812500},
-      {2, {{2, 1.7797535f}}, -0.8339521},
-      {4, {{2, 1.6270514f}, {4, -1.3729486f}}, -1.2743363},
-      {4, {{2, 1.4743492f}, {4, -0.5256508f}}, -1.4270385},
-      {4, {{2, 1.3216471f}, {4, 0.3216471f}}, -1.5797406},
-      {3, {{2, 1.1689450f}, {4, 0.1689450f}, {3, -1.8310550f}}, kMin},
-      {3, {{2, 1.0162428f}, {4, 0.0162428f}, {3, -0.9837572f}}, kMin},
-      {5, {{2, 0.8635407f}, {4, -0.1364593f}, {3, -1.1364593f}}, -1.5326155},
-      {5, {{2, 0.7108386f}, {4, -0.2891614f}, {3, -1.2891614f}}, -1.0652031},
-      {5, {{2, 0.5581364f}, {4, -0.4418636f}, {5, -0.9110524f}}, -0.9560423},
+      {2, {{2, 0.6241543f}}, -0.7621401},
+      {2, {{2, 2.8577465f}}, -1.3011366},
+      {2, {{2, kMax}}, -1.8401331},
+      {2, {{2, kMax}}, kMin},
+      {4, {{2, 2.9720341f}, {4, -1.1527300f}}, kMin},
+      {4, {{2, 2.4330376f}, {4, 1.0808623f}}, kMin},
+      {4, {{4, 3.3144545f}, {2, 1.8940411f}}, kMin},
+      {3, {{4, 2.7754580f}, {2, 1.3550446f}, {3, -0.8650479f}}, kMin},
+      {3, {{4, 2.2364615f}, {3, 1.3685443f}, {2, 0.8160481f}}, kMin},
+      {5, {{4, 1.6974650f}, {3, 0.8295478f}, {2, 0.2770516f}}, -0.3989582},
+      {5, {{4, 1.1584685f}, {5, 1.1414869f}, {3, 0.2905513f}}, -0.0353503},
+      {5, {{5, 3.3750791f}, {4, 0.6194720f}, {3, -0.2484452f}}, -0.5743468},
   };
+
   SemanticLogOdds s;
   for (size_t k = 0; k < steps.size(); ++k) {
     SCOPED_TRACE("step " + std::to_string(k + 1) + ": hit of class " + std::to_string(steps[k].hit));
@@ -95,21 +114,21 @@ TEST(SemanticLogOdds, Algorithm1HandDerivedSequence) {
       expectEntry(s, static_cast<int>(i), steps[k].entries[i].class_id, steps[k].entries[i].log_odds);
     EXPECT_NEAR(s.others(), steps[k].others, kTol);
   }
-  EXPECT_EQ(s.find(3), nullptr);
+  EXPECT_EQ(s.find(2), nullptr);
 
-  // Ten misses: every element drops by 10 phi- and clamps at the lower limit;
+  // Twenty misses: every element drops by 20 phi- and clamps at the lower limit;
   // equal values then sort by id.
-  for (int i = 0; i < 10; ++i) s.integrateMiss(m);
-  expectEntry(s, 0, 2, kMin);
+  for (int i = 0; i < 20; ++i) s.integrateMiss(m);
+  expectEntry(s, 0, 3, kMin);
   expectEntry(s, 1, 4, kMin);
   expectEntry(s, 2, 5, kMin);
   EXPECT_NEAR(s.others(), kMin, kTol);
   EXPECT_NEAR(s.occupancyLogOdds(), kMin + std::log(4.0), kTol);
 
-  // Hits of class 2 saturate it at the upper limit while the others stay clamped low.
-  for (int i = 0; i < 20; ++i) s.integrateHit(2, m);
-  expectEntry(s, 0, 2, kMax);
-  expectEntry(s, 1, 4, kMin);
+  // Hits of class 4 saturate it at the upper limit while the others stay clamped low.
+  for (int i = 0; i < 20; ++i) s.integrateHit(4, m);
+  expectEntry(s, 0, 4, kMax);
+  expectEntry(s, 1, 3, kMin);
   EXPECT_NEAR(s.others(), kMin, kTol);
 }
 
@@ -125,7 +144,7 @@ TEST(SemanticLogOdds, EveryClassStoredLeavesOthersEmpty) {
   const SemanticModel m = model(2, 3);
   SemanticLogOdds s;
   s.integrateHit(1, m);
-  EXPECT_NEAR(s.others(), kPhiPlus + std::log(0.5), kTol);
+  EXPECT_NEAR(s.others(), m.phi_plus + std::log(0.5), kTol);
   s.integrateHit(2, m);
   EXPECT_EQ(s.others(), SemanticLogOdds::kEmpty);
   // The empty rest is never clamped into existence.
@@ -153,7 +172,8 @@ TEST(SemanticLogOdds, OneClassMatchesOctomapNode) {
 }
 
 // Sec. 3.5.3: K_s = 2, K = 6 and a classifier wrong 35% of the time (uniformly over
-// the 5 wrong classes): the true class becomes the most likely.
+// the 5 wrong classes): the true class becomes the most likely. (A clamped filter
+// forgets: a burst of wrong labels can still win for a while, so not every voxel.)
 TEST(SemanticLogOdds, TrueClassRecoveredWithTwoStoredClasses) {
   const SemanticModel m = model(6, 2);
   std::mt19937 rng(42);
@@ -173,7 +193,7 @@ TEST(SemanticLogOdds, TrueClassRecoveredWithTwoStoredClasses) {
     }
     recovered += s.mostLikelyClass() == truth;
   }
-  EXPECT_GE(recovered, voxels * 99 / 100) << recovered << " of " << voxels;
+  EXPECT_GE(recovered, voxels * 95 / 100) << recovered << " of " << voxels;
 }
 
 // Alg. 2 with K = |K_f| + 1, where our slicing by the true class count equals the
@@ -267,13 +287,14 @@ TEST(SemanticSensorModel, RejectsBadParameters) {
   s.prior_occupancy = 1.0;
   EXPECT_THROW(s.validate(), std::invalid_argument);
   s = SemanticSensorModel();
-  s.phi_minus = std::nanf("");
+  s.prob_hit = 0.4;  // a hit must say "occupied"
   EXPECT_THROW(s.validate(), std::invalid_argument);
-  SemanticModel m;
-  m.num_stored_classes = 9;
-  EXPECT_THROW(m.validate(), std::invalid_argument);
-  m.num_stored_classes = 0;
-  EXPECT_THROW(m.validate(), std::invalid_argument);
+  s = SemanticSensorModel();
+  s.prob_miss = std::nan("");
+  EXPECT_THROW(s.validate(), std::invalid_argument);
+  EXPECT_THROW(SemanticModel::make(SemanticSensorModel(), 3, 9), std::invalid_argument);
+  EXPECT_THROW(SemanticModel::make(SemanticSensorModel(), 3, 0), std::invalid_argument);
+  EXPECT_THROW(SemanticModel::make(SemanticSensorModel(), 0, 3), std::invalid_argument);
 }
 
 }  // namespace

@@ -79,7 +79,7 @@ TEST(SemanticOcTree, SaturatedFreeSpaceStaysPruned) {
   const size_t size = tree.size();
   tree.integrateMiss(keys[2]);  // cannot change a clamped free leaf
   EXPECT_EQ(tree.size(), size);
-  EXPECT_NEAR(tree.search(keys[2])->getLogOdds(), tree.options().sensor_model.clamp_min, 1e-6);
+  EXPECT_NEAR(tree.search(keys[2])->getLogOdds(), tree.model().clamp_min, 1e-6);
 }
 
 // Random hits and misses with one class: every voxel equals octomap::OcTree's.
@@ -137,8 +137,8 @@ TEST(SemanticOcTree, InnerNodesHoldFusedChildrenAndMaxOccupancy) {
 
 TEST(SemanticOcTree, OtFileRoundTrip) {
   SemanticOcTreeOptions options = test::makeOptions(5, 3, 0.1);
-  options.sensor_model.psi_plus = 1.5f;
-  options.sensor_model.phi_plus = -0.6f;
+  options.sensor_model.label_confidence = 0.9;
+  options.sensor_model.prob_hit = 0.65;
   SemanticOcTree tree(options);
   test::fillRandomScene(tree, 9);
   ASSERT_GT(tree.getNumLeafNodes(), 1000u);
@@ -155,7 +155,8 @@ TEST(SemanticOcTree, OtFileRoundTrip) {
   EXPECT_EQ(copy->size(), tree.size());
   EXPECT_TRUE(copy->palette() == tree.palette());
   EXPECT_EQ(copy->model().num_stored_classes, 3);
-  EXPECT_EQ(copy->options().sensor_model.psi_plus, 1.5f);
+  EXPECT_EQ(copy->options().sensor_model.label_confidence, 0.9);
+  EXPECT_EQ(copy->options().sensor_model.prob_hit, 0.65);
   for (auto a = tree.begin_tree(), b = copy->begin_tree(); a != tree.end_tree(); ++a, ++b) ASSERT_TRUE(*a == *b);
 
   // OctoMap's generic reader finds the type through its factory.
@@ -215,7 +216,8 @@ TEST(SemanticOcTree, PriorIsTheNewVoxelValue) {
   SemanticOcTree tree(options);
   const OcTreeKey k = tree.coordToKey(0.3, 0.3, 0.3);
   tree.integrateMiss(k);
-  EXPECT_NEAR(tree.search(k)->getLogOdds(), std::log(0.3 / 0.7) + options.sensor_model.phi_minus, 1e-5);
+  // A miss moves the occupancy to the inverse model's: logit(p_miss).
+  EXPECT_NEAR(tree.search(k)->getLogOdds(), std::log(0.4 / 0.6), 1e-5);
   EXPECT_NEAR(tree.prior().occupancyLogOdds(), std::log(0.3 / 0.7), 1e-6);
 }
 

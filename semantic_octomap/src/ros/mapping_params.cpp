@@ -80,9 +80,9 @@ MappingParams MappingParams::fromRos(const ros::NodeHandle& nh) {
   nh.param("max_range", p.insertion.max_range, p.insertion.max_range);
 
   SemanticSensorModel& s = p.map.sensor_model;
-  nh.param("sensor_model/phi_minus", s.phi_minus, s.phi_minus);
-  nh.param("sensor_model/phi_plus", s.phi_plus, s.phi_plus);
-  nh.param("sensor_model/psi_plus", s.psi_plus, s.psi_plus);
+  nh.param("sensor_model/prob_hit", s.prob_hit, s.prob_hit);
+  nh.param("sensor_model/prob_miss", s.prob_miss, s.prob_miss);
+  nh.param("sensor_model/label_confidence", s.label_confidence, s.label_confidence);
   nh.param("sensor_model/clamp_min", s.clamp_min, s.clamp_min);
   nh.param("sensor_model/clamp_max", s.clamp_max, s.clamp_max);
   nh.param("sensor_model/prior_occupancy", s.prior_occupancy, s.prior_occupancy);

@@ -140,6 +140,13 @@ class SemanticMappingNodelet : public nodelet::Nodelet {
       drop("origin", "cloud dropped: sensor origin (%.1f, %.1f, %.1f) is outside the map", origin.x(), origin.y(), origin.z());
       return;
     }
+    if (report.inserted + report.free_rays == 0) {
+      if (report.points > 0)
+        drop("no valid point", "cloud dropped: none of its %zu points in '%s' is usable (%zu non-finite, %zu out of "
+             "bounds, %zu with a class not in ~classes)", report.points, header.frame_id.c_str(), report.skipped_nonfinite,
+             report.skipped_out_of_bounds, report.skipped_unknown_class);
+      return;  // an empty cloud (nothing in range) changes nothing
+    }
     if (report.skipped() > 0)
       NODELET_WARN_THROTTLE(5.0, "cloud in '%s': skipped %zu non-finite, %zu out-of-bounds points and %zu with a class "
                                  "not in ~classes (of %zu)",

@@ -27,8 +27,8 @@ struct MappingParams {
   int queue_size = 5;
 
   /// Reads ~world_frame, ~robot_id, ~resolution, ~num_stored_classes,
-  /// ~insertion_mode, ~max_range, ~sensor_model/{phi_minus, phi_plus, psi_plus,
-  /// clamp_min, clamp_max, prior_occupancy}, ~classes, ~traversable_classes,
+  /// ~insertion_mode, ~max_range, ~sensor_model/{prob_hit, prob_miss,
+  /// label_confidence, clamp_min, clamp_max, prior_occupancy}, ~classes, ~traversable_classes,
   /// ~projection_min_z, ~projection_max_z, ~marker_colour, ~publish_rate,
   /// ~tf_timeout, ~compress_map, ~queue_size. Throws std::invalid_argument naming the
   /// parameter when one is malformed or out of range.
