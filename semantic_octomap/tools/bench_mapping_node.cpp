@@ -118,11 +118,11 @@ int main(int argc, char** argv) {
   const std::string ns = ros::this_node::getName();
   ros::param::set(ns + "/semantic_mapping/resolution", kResolution);
   ros::param::set(ns + "/semantic_mapping/classes", paletteParam(street::palette()));
-  ros::param::set(ns + "/semantic_mapping/publish_rate", 100.0);
+  // map_stats tells when a cloud is in; faster would cost the pipeline its statistics.
+  ros::param::set(ns + "/semantic_mapping/publish_rate", 20.0);
   ros::param::set(ns + "/semantic_mapping/max_range", 10.0);
   ros::param::set(ns + "/semantic_mapping/queue_size", 4);
   ros::param::set(ns + "/semantic_cloud/max_range", 10.0);
-  ros::param::set(ns + "/semantic_cloud/missing_depth", std::string("free_ray"));
   const std::string depth = ns + "/depth/image", labels = ns + "/labels/image", info = ns + "/depth/camera_info",
                     cloud = ns + "/semantic_cloud", stats = ns + "/map_stats";
   nodelet::Loader loader;
