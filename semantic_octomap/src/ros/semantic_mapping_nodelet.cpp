@@ -111,7 +111,12 @@ class SemanticMappingNodelet : public nodelet::Nodelet {
       const std_msgs::Header& header = front.msg->header;
       std::string error;
       if (tf_buffer_.canTransform(params_.world_frame, header.frame_id, header.stamp, &error)) {
-        insert(front);
+        try {
+          insert(front);
+        } catch (const tf2::TransformException& e) {
+          drop("tf " + header.frame_id, "cloud dropped: transform from '%s' to '%s' failed: %s",
+               header.frame_id.c_str(), params_.world_frame.c_str(), e.what());
+        }
       } else if ((ros::WallTime::now() - front.arrival).toSec() >= params_.tf_timeout) {
         drop("tf " + header.frame_id, "cloud dropped: no transform from '%s' to '%s' at t = %.3f within %.2f s: %s", header.frame_id.c_str(),
              params_.world_frame.c_str(), header.stamp.toSec(), params_.tf_timeout, error.c_str());
