@@ -72,10 +72,34 @@ void SemanticOcTree::integrateHit(const octomap::OcTreeKey& key, uint16_t class_
 
 void SemanticOcTree::integrateObservations(std::vector<VoxelObservation>& observations) {
   if (observations.empty()) return;
-  std::sort(observations.begin(), observations.end(),
-            [](const VoxelObservation& a, const VoxelObservation& b) { return a.morton < b.morton; });
+  sortByMorton(observations);
   const bool created_root = ensureRoot();
   integrateRange(root, created_root, 0, observations.data(), observations.data() + observations.size());
+}
+
+void SemanticOcTree::sortByMorton(std::vector<VoxelObservation>& observations) {
+  // Codes have 48 bits: three stable counting-sort passes of 16 bits each (LSD radix
+  // sort) beat a comparison sort on the tens of thousands of voxels of a frame.
+  if (observations.size() < 1024) {
+    std::sort(observations.begin(), observations.end(),
+              [](const VoxelObservation& a, const VoxelObservation& b) { return a.morton < b.morton; });
+    return;
+  }
+  sort_scratch_.resize(observations.size());
+  std::vector<uint32_t> counts(1u << 16);
+  for (int pass = 0; pass < 3; ++pass) {
+    const int shift = 16 * pass;
+    std::fill(counts.begin(), counts.end(), 0);
+    for (const VoxelObservation& o : observations) ++counts[(o.morton >> shift) & 0xffff];
+    uint32_t offset = 0;
+    for (uint32_t& c : counts) {
+      const uint32_t n = c;
+      c = offset;
+      offset += n;
+    }
+    for (const VoxelObservation& o : observations) sort_scratch_[counts[(o.morton >> shift) & 0xffff]++] = o;
+    observations.swap(sort_scratch_);
+  }
 }
 
 bool SemanticOcTree::ensureRoot() {

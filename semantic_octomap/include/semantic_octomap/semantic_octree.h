@@ -105,6 +105,7 @@ class SemanticOcTree : public octomap::OccupancyOcTreeBase<SemanticOcTreeNode> {
   void updateNodeLogOdds(SemanticOcTreeNode* node, const float& update) const override;
 
  private:
+  void sortByMorton(std::vector<VoxelObservation>& observations);
   /// Creates the root with the prior if the tree is empty; true when it did.
   bool ensureRoot();
   void integrateRange(SemanticOcTreeNode* node, bool just_created, unsigned depth,
@@ -119,6 +120,7 @@ class SemanticOcTree : public octomap::OccupancyOcTreeBase<SemanticOcTreeNode> {
   SemanticOcTreeOptions options_;
   SemanticModel model_;
   SemanticLogOdds prior_;
+  std::vector<VoxelObservation> sort_scratch_;  ///< reused by sortByMorton
 
   /// Registers the tree type with OctoMap's factory (as ColorOcTree does).
   class StaticMemberInitializer {
