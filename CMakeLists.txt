@@ -48,6 +48,7 @@ if(CATKIN_ENABLE_TESTING)
 endif()
 
 add_subdirectory(semantic_octomap)
+add_subdirectory(ssmi_planner)
 
 # Integration tests (rostest, recorded bags) and the bag generator.
 add_subdirectory(test)

@@ -1,0 +1,18 @@
+# ssmi_planner: semantic Shannon mutual information over SRLE rays (Ch. 4), a
+# ROS-free library on top of semantic_octomap. Frontiers, A*, the SE(3) viewpoint
+# optimiser and the planner nodelets join it as they are written.
+add_library(roam_ssmi_planner
+  src/srle_ray.cpp
+  src/semantic_information.cpp
+)
+target_include_directories(roam_ssmi_planner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(roam_ssmi_planner PUBLIC roam_semantic_octomap)
+install(TARGETS roam_ssmi_planner
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+install(DIRECTORY include/ DESTINATION ${CATKIN_GLOBAL_INCLUDE_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  catkin_add_gtest(test_semantic_information test/test_semantic_information.cpp)
+  target_link_libraries(test_semantic_information roam_ssmi_planner GTest::gtest_main)
+endif()
