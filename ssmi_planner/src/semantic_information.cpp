@@ -118,6 +118,21 @@ double rayInformation(const SrleRay& ray, const SemanticModel& model) {
   return total;
 }
 
+double binaryRayInformation(const SrleRay& ray, const SemanticSensorModel& sensor) {
+  // With one class a cell's log-odds vector is [0, occupancy log-odds]: no class
+  // stored, all occupied mass in `others`.
+  SrleRay binary;
+  binary.elements = ray.elements;
+  for (const SrleRun& r : ray.runs) {
+    const SemanticLogOdds occupancy(r.log_odds.occupancyLogOdds());
+    if (!binary.runs.empty() && binary.runs.back().log_odds == occupancy)
+      binary.runs.back().width += r.width;
+    else
+      binary.runs.push_back({r.width, occupancy});
+  }
+  return rayInformation(binary, SemanticModel::make(sensor, 1, 1));
+}
+
 double rayInformationPerElement(const SrleRay& ray, const SemanticModel& model,
                                 const std::vector<uint16_t>& palette_ids) {
   const size_t K = palette_ids.size();

@@ -117,6 +117,31 @@ TEST(SemanticInformation, UncertainClassesAreWorthMore) {
   EXPECT_GT(rayInformation(ray_b, model), rayInformation(ray_a, model));
 }
 
+// The binary baseline cannot tell a certain class from an uncertain one (Fig. 4.1c),
+// and equals SSMI itself when the map has one class.
+TEST(SemanticInformation, BinaryBaselineSeesOnlyOccupancy) {
+  const SemanticSensorModel sensor;
+  const double occupied = std::log(9.0);
+  const ClassLogOdds sure[] = {{1, static_cast<float>(occupied + std::log(0.8 / 0.9))},
+                               {2, static_cast<float>(occupied + std::log(0.1 / 0.9))}};
+  const ClassLogOdds torn[] = {{1, static_cast<float>(occupied + std::log(0.5))}, {2, static_cast<float>(occupied + std::log(0.5))}};
+  SemanticLogOdds a, b;
+  a.assign(sure, 2, SemanticLogOdds::kEmpty);
+  b.assign(torn, 2, SemanticLogOdds::kEmpty);
+  SrleRay ray_a, ray_b;
+  ray_a.runs = {{3, SemanticLogOdds(-1.0f)}, {1, a}};
+  ray_b.runs = {{3, SemanticLogOdds(-1.0f)}, {1, b}};
+  ray_a.elements = ray_b.elements = 4;
+  EXPECT_NEAR(binaryRayInformation(ray_a, sensor), binaryRayInformation(ray_b, sensor), 1e-6);
+  EXPECT_GT(binaryRayInformation(ray_a, sensor), 0.0);
+
+  std::mt19937 rng(4);
+  for (int trial = 0; trial < 50; ++trial) {
+    const SrleRay ray = randomRay(rng, 1, 30);
+    ASSERT_NEAR(binaryRayInformation(ray, sensor), rayInformation(ray, SemanticModel::make(sensor, 1, 1)), 1e-9);
+  }
+}
+
 TEST(SrleRay, RunsFollowTheTreeAndCountOctomapElements) {
   SemanticOcTreeOptions options;
   options.resolution = 0.1;

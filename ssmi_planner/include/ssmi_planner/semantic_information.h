@@ -36,6 +36,11 @@ double rayInformation(const SrleRay& ray, const SemanticModel& model);
 double rayInformationPerElement(const SrleRay& ray, const SemanticModel& model,
                                 const std::vector<uint16_t>& palette_ids);
 
+/// The FSMI-style baseline: the mutual information of the same ray about binary
+/// occupancy, i.e. the map seen with one class (each run's occupancy log-odds) and
+/// the one-class increments of `sensor` (hit logit p_hit, miss logit p_miss).
+double binaryRayInformation(const SrleRay& ray, const SemanticSensorModel& sensor);
+
 }  // namespace roam
 
 #endif
