@@ -4,9 +4,12 @@
 add_library(roam_ssmi_planner
   src/srle_ray.cpp
   src/semantic_information.cpp
+  src/sensor_pattern.cpp
+  src/trajectory_information.cpp
 )
 target_include_directories(roam_ssmi_planner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(roam_ssmi_planner PUBLIC roam_semantic_octomap)
+find_package(Eigen3 REQUIRED)
+target_link_libraries(roam_ssmi_planner PUBLIC roam_semantic_octomap Eigen3::Eigen)
 install(TARGETS roam_ssmi_planner
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
@@ -14,5 +17,8 @@ install(DIRECTORY include/ DESTINATION ${CATKIN_GLOBAL_INCLUDE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_semantic_information test/test_semantic_information.cpp)
-  target_link_libraries(test_semantic_information roam_ssmi_planner GTest::gtest_main)
+  catkin_add_gtest(test_trajectory_information test/test_trajectory_information.cpp)
+  foreach(t test_semantic_information test_trajectory_information)
+    target_link_libraries(${t} roam_ssmi_planner GTest::gtest_main)
+  endforeach()
 endif()

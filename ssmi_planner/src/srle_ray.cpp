@@ -26,8 +26,9 @@ const SemanticOcTreeNode* leafAt(const SemanticOcTree& tree, const octomap::OcTr
 }  // namespace
 
 SrleRay castSrleRay(const SemanticOcTree& tree, const octomap::point3d& origin, const octomap::point3d& direction,
-                    double max_range) {
+                    double max_range, std::vector<octomap::OcTreeKey>* element_keys) {
   SrleRay ray;
+  if (element_keys) element_keys->clear();
   const double norm = direction.norm();
   octomap::OcTreeKey key;
   if (!(norm > 0.0) || !std::isfinite(norm) || !(max_range > 0.0) || !tree.coordToKeyChecked(origin, key)) return ray;
@@ -64,6 +65,7 @@ SrleRay castSrleRay(const SemanticOcTree& tree, const octomap::point3d& origin, 
     ray.elements += width;
     i = j;
   }
+  if (element_keys) element_keys->swap(elements);
   return ray;
 }
 

@@ -30,8 +30,9 @@ struct SrleRay {
 /// those octomap's computeRayKeys visits from origin to origin + max_range *
 /// direction, plus the end voxel. Returns an empty ray when the origin is outside the map's key
 /// range or the direction is not finite and non-zero.
+/// `element_keys`, when given, receives the keys of the elements in order.
 SrleRay castSrleRay(const SemanticOcTree& tree, const octomap::point3d& origin, const octomap::point3d& direction,
-                    double max_range);
+                    double max_range, std::vector<octomap::OcTreeKey>* element_keys = nullptr);
 
 }  // namespace roam
 
