@@ -6,10 +6,15 @@ add_library(roam_ssmi_planner
   src/semantic_information.cpp
   src/sensor_pattern.cpp
   src/trajectory_information.cpp
+  src/frontiers.cpp
+  src/grid_path_planner.cpp
+  src/exploration_planner.cpp
 )
 target_include_directories(roam_ssmi_planner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 find_package(Eigen3 REQUIRED)
-target_link_libraries(roam_ssmi_planner PUBLIC roam_semantic_octomap Eigen3::Eigen)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc)
+target_link_libraries(roam_ssmi_planner PUBLIC roam_semantic_octomap Eigen3::Eigen PRIVATE ${OpenCV_LIBS})
+target_include_directories(roam_ssmi_planner PRIVATE ${OpenCV_INCLUDE_DIRS})
 install(TARGETS roam_ssmi_planner
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
@@ -18,7 +23,8 @@ install(DIRECTORY include/ DESTINATION ${CATKIN_GLOBAL_INCLUDE_DESTINATION})
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_semantic_information test/test_semantic_information.cpp)
   catkin_add_gtest(test_trajectory_information test/test_trajectory_information.cpp)
-  foreach(t test_semantic_information test_trajectory_information)
+  catkin_add_gtest(test_exploration test/test_exploration.cpp)
+  foreach(t test_semantic_information test_trajectory_information test_exploration)
     target_link_libraries(${t} roam_ssmi_planner GTest::gtest_main)
   endforeach()
 endif()

@@ -1,0 +1,86 @@
+#include "ssmi_planner/grid_path_planner.h"
+
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <queue>
+
+namespace roam {
+
+GridPathPlanner::GridPathPlanner(const OccupancyGrid2D& grid, const GridPathOptions& options)
+    : grid_(grid), clear_(static_cast<size_t>(grid.width) * grid.height, 0) {
+  if (grid.width == 0 || grid.height == 0) return;
+  // Distance of every cell to the nearest occupied cell. Unknown cells are not
+  // entered but not inflated either, so paths can reach the frontiers next to them.
+  cv::Mat not_occupied(grid.height, grid.width, CV_8U);
+  for (int y = 0; y < grid.height; ++y)
+    for (int x = 0; x < grid.width; ++x)
+      not_occupied.at<uint8_t>(y, x) = grid.at(x, y) == OccupancyGrid2D::kOccupied ? 0 : 255;
+  cv::Mat distance;
+  cv::distanceTransform(not_occupied, distance, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+  // distanceTransform measures to the nearest occupied cell centre, in cells.
+  const float needed = static_cast<float>(options.robot_radius / grid.resolution);
+  for (int y = 0; y < grid.height; ++y)
+    for (int x = 0; x < grid.width; ++x)
+      clear_[static_cast<size_t>(y) * grid.width + x] =
+          grid.at(x, y) == OccupancyGrid2D::kFree && distance.at<float>(y, x) > needed;
+}
+
+bool GridPathPlanner::traversable(const Eigen::Vector2i& c) const {
+  return c.x() >= 0 && c.y() >= 0 && c.x() < grid_.width && c.y() < grid_.height &&
+         clear_[static_cast<size_t>(c.y()) * grid_.width + c.x()];
+}
+
+double GridPathPlanner::length(const std::vector<Eigen::Vector2i>& path) const {
+  double cells = 0.0;
+  for (size_t i = 1; i < path.size(); ++i) cells += (path[i] - path[i - 1]).cast<double>().norm();
+  return cells * grid_.resolution;
+}
+
+std::vector<Eigen::Vector2i> GridPathPlanner::plan(const Eigen::Vector2i& start, const Eigen::Vector2i& goal) const {
+  const int w = grid_.width, h = grid_.height;
+  auto inside = [&](const Eigen::Vector2i& c) { return c.x() >= 0 && c.y() >= 0 && c.x() < w && c.y() < h; };
+  if (!inside(start) || !inside(goal) || grid_.at(goal.x(), goal.y()) != OccupancyGrid2D::kFree) return {};
+  auto index = [&](const Eigen::Vector2i& c) { return static_cast<size_t>(c.y()) * w + c.x(); };
+  // Octile distance: exact for 8-connected moves, so A* stays optimal.
+  auto heuristic = [&](const Eigen::Vector2i& c) {
+    const double dx = std::abs(c.x() - goal.x()), dy = std::abs(c.y() - goal.y());
+    return std::max(dx, dy) + (std::sqrt(2.0) - 1.0) * std::min(dx, dy);
+  };
+  std::vector<double> cost(static_cast<size_t>(w) * h, std::numeric_limits<double>::infinity());
+  std::vector<int64_t> parent(cost.size(), -1);
+  using Entry = std::pair<double, size_t>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
+  cost[index(start)] = 0.0;
+  open.push({heuristic(start), index(start)});
+  const size_t target = index(goal);
+  while (!open.empty()) {
+    const auto [priority, current] = open.top();
+    open.pop();
+    if (current == target) break;
+    const Eigen::Vector2i c(static_cast<int>(current % w), static_cast<int>(current / w));
+    if (priority > cost[current] + heuristic(c) + 1e-9) continue;  // stale entry
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        if (!dx && !dy) continue;
+        const Eigen::Vector2i n(c.x() + dx, c.y() + dy);
+        if (!inside(n) || (!traversable(n) && index(n) != target)) continue;
+        const double step = (dx && dy) ? std::sqrt(2.0) : 1.0;
+        if (cost[current] + step < cost[index(n)]) {
+          cost[index(n)] = cost[current] + step;
+          parent[index(n)] = static_cast<int64_t>(current);
+          open.push({cost[index(n)] + heuristic(n), index(n)});
+        }
+      }
+  }
+  if (!std::isfinite(cost[target])) return {};
+  std::vector<Eigen::Vector2i> path;
+  for (int64_t i = static_cast<int64_t>(target); i >= 0; i = parent[i])
+    path.emplace_back(static_cast<int>(i % w), static_cast<int>(i / w));
+  std::reverse(path.begin(), path.end());
+  return path;
+}
+
+}  // namespace roam
