@@ -63,17 +63,33 @@ TEST(TrajectoryInformation, NonOverlappingRaysAddUpAndRepeatsCountOnce) {
   EXPECT_NEAR(information.evaluate({at(0.1, 0.1, 0.0), at(20.1, 0.1, 0.0)}), 2 * one, 1e-9);
 }
 
+std::vector<VoxelObservation> freeBlock(const SemanticOcTree& tree) {
+  std::vector<VoxelObservation> obs;
+  for (int i = -25; i < 25; ++i)
+    for (int j = -25; j < 25; ++j)
+      for (int k = 0; k < 6; ++k)
+        obs.push_back({mortonCode(tree.coordToKey(0.1 + 0.2 * i, 0.1 + 0.2 * j, 0.1 + 0.2 * k)), kFreeClassId, false, {}});
+  return obs;
+}
+
+TEST(TrajectoryInformation, UnknownRaysCarryMoreThanKnownFreeOnes) {
+  SemanticOcTree known(options()), unknown(options());  // OcTree's default clamps
+  for (int round = 0; round < 6; ++round) {
+    std::vector<VoxelObservation> obs = freeBlock(known);
+    known.integrateObservations(obs);
+  }
+  const SensorPattern fan = SensorPattern::lidar(8, 2 * M_PI, 1, 0.0, 0.0, 4.0);
+  TrajectoryInformation a(known, fan), b(unknown, fan);
+  EXPECT_LT(a.evaluate({at(0.1, 0.1, 0.0)}), b.evaluate({at(0.1, 0.1, 0.0)}));
+}
+
 TEST(TrajectoryInformation, CertainSpaceIsWorthLessAndFsmiIgnoresClasses) {
   // Free space observed often enough to be nearly certain (a clamp that allows it:
   // at OcTree's 0.1192 a long ray through free space still carries much information).
   SemanticOcTreeOptions certain = options();
   certain.sensor_model.clamp_min = logit(0.001);
   SemanticOcTree tree(certain);
-  std::vector<VoxelObservation> obs;
-  for (int i = -25; i < 25; ++i)
-    for (int j = -25; j < 25; ++j)
-      for (int k = 0; k < 6; ++k)
-        obs.push_back({mortonCode(tree.coordToKey(0.1 + 0.2 * i, 0.1 + 0.2 * j, 0.1 + 0.2 * k)), kFreeClassId, false, {}});
+  const std::vector<VoxelObservation> obs = freeBlock(tree);
   for (int round = 0; round < 20; ++round) {
     std::vector<VoxelObservation> again = obs;
     tree.integrateObservations(again);
