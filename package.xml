@@ -28,6 +28,8 @@
   <depend>zstd</depend>
   <depend>eigen</depend>
   <depend>bzip2</depend>
+  <depend>apriltag</depend>
+  <depend>opencv</depend>
 
   <build_depend>message_generation</build_depend>
   <exec_depend>message_runtime</exec_depend>

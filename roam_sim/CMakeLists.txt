@@ -1,0 +1,82 @@
+# roam_sim: simulated worlds, robots and an RGB-D-semantic camera (ROS-free core; the
+# robot nodelet, ground-truth metrics and launch files are still to come).
+
+# --- worlds: labelled voxel worlds, procedural village / office, .bt/.ot loading ---
+find_package(octomap REQUIRED)
+find_package(Eigen3 REQUIRED)
+find_package(Threads REQUIRED)
+
+add_library(roam_sim_worlds
+  src/voxel_world.cpp
+  src/voxel_shapes.cpp
+  src/village_world.cpp
+  src/office_world.cpp
+  src/height_class_rules.cpp
+  src/octomap_world.cpp
+)
+target_include_directories(roam_sim_worlds PUBLIC
+  ${CMAKE_CURRENT_SOURCE_DIR}/include ${OCTOMAP_INCLUDE_DIRS})
+target_link_libraries(roam_sim_worlds PUBLIC Eigen3::Eigen PRIVATE ${OCTOMAP_LIBRARIES})
+
+# Rays and camera frames per second in the village: rosrun roam bench_world_raycast [seed] [size_m]
+add_executable(bench_world_raycast tools/bench_world_raycast.cpp)
+target_link_libraries(bench_world_raycast roam_sim_worlds)
+set_target_properties(bench_world_raycast PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
+
+install(TARGETS roam_sim_worlds bench_world_raycast
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  # Tests read ../shared (the building scan) and config/ (the class palettes).
+  get_filename_component(ROAM_REPOSITORY_DIR ${CMAKE_CURRENT_SOURCE_DIR}/.. REALPATH)
+  get_filename_component(ROAM_SHARED_DIR ${ROAM_REPOSITORY_DIR}/../shared ABSOLUTE)
+  set(roam_sim_world_tests test_voxel_world test_procedural_worlds test_sim_classes test_octomap_world)
+  foreach(t ${roam_sim_world_tests})
+    catkin_add_gtest(${t} test/${t}.cpp)
+    target_link_libraries(${t} roam_sim_worlds ${OCTOMAP_LIBRARIES} Threads::Threads GTest::gtest_main)
+    target_compile_definitions(${t} PRIVATE ROAM_SHARED_DIR="${ROAM_SHARED_DIR}"
+                                            ROAM_CONFIG_DIR="${ROAM_REPOSITORY_DIR}/config")
+  endforeach()
+endif()
+
+# --- camera: depth / label / RGB rendering with noise and an AprilTag ---
+# Debian's libapriltag-dev ships a pkg-config file but no CMake config.
+find_package(Eigen3 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(APRILTAG REQUIRED IMPORTED_TARGET apriltag)
+
+add_library(roam_sim_camera
+  src/camera_model.cpp
+  src/april_tag.cpp
+  src/rgbd_camera.cpp
+)
+target_include_directories(roam_sim_camera PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(roam_sim_camera PUBLIC Eigen3::Eigen PRIVATE PkgConfig::APRILTAG)
+
+install(TARGETS roam_sim_camera
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  # The tests render test/box_room_world.h, an analytic World, and check the tags with
+  # libapriltag's own renderer, detector and pose estimate.
+  set(roam_sim_camera_tests test_camera_model test_april_tag test_rgbd_camera test_tag_detection)
+  foreach(t ${roam_sim_camera_tests})
+    catkin_add_gtest(${t} test/${t}.cpp)
+    target_link_libraries(${t} roam_sim_camera PkgConfig::APRILTAG GTest::gtest_main)
+  endforeach()
+endif()
+
+# --- robot: differential-drive kinematics ---
+add_library(roam_sim_robot src/diff_drive.cpp)
+target_include_directories(roam_sim_robot PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(roam_sim_robot PUBLIC Eigen3::Eigen)
+install(TARGETS roam_sim_robot
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+if(CATKIN_ENABLE_TESTING)
+  catkin_add_gtest(test_diff_drive test/test_diff_drive.cpp)
+  target_link_libraries(test_diff_drive roam_sim_robot GTest::gtest_main)
+endif()
