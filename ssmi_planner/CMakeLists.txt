@@ -28,3 +28,9 @@ if(CATKIN_ENABLE_TESTING)
     target_link_libraries(${t} roam_ssmi_planner GTest::gtest_main)
   endforeach()
 endif()
+
+# What SRLE saves on a simulated street map: rosrun roam bench_information
+add_executable(bench_information tools/bench_information.cpp)
+target_link_libraries(bench_information roam_ssmi_planner roam_synthetic_scene)
+set_target_properties(bench_information PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
+install(TARGETS bench_information RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

@@ -44,7 +44,7 @@ double logRatio(const CellWeights& c, double all, double extra, double w_y) {
 
 /// sum_{j<w} x^j and sum_{j<w} j x^j (eq. C.4), safe as x -> 1 and for large w.
 void geometricSums(double x, int w, double& s1, double& s2) {
-  if (w <= 256) {
+  if (w <= 16) {
     s1 = s2 = 0.0;
     double power = 1.0;
     for (int j = 0; j < w; ++j, power *= x) {
@@ -74,18 +74,22 @@ double logRatio(const LogOddsIncrement& phi, const SemanticLogOdds& h, int num_c
 
 double rayInformation(const SrleRay& ray, const SemanticModel& model) {
   const int K = model.num_classes;
+  // Everything of a run that does not depend on the class: its weights, p(free), the
+  // miss term f(phi- - chi_0, chi) and the sums of eq. (C.4).
   struct Run {
     CellWeights weights;
-    double log_free, f_miss;
+    double log_free, f_miss, s1, s2;
     int width;
   };
   std::vector<Run> runs;
   runs.reserve(ray.runs.size());
   std::vector<uint16_t> stored;  // classes some run stores explicitly
   for (const SrleRun& r : ray.runs) {
-    const CellWeights c(r.log_odds, K);
-    runs.push_back({c, std::log(c.free / c.total), logRatio(c, model.phi_minus, 0.0, 0.0), r.width});
-    for (const ClassLogOdds& e : r.log_odds)
+    const CellWeights c(*r.log_odds, K);
+    Run run{c, std::log(c.free / c.total), logRatio(c, model.phi_minus, 0.0, 0.0), 0.0, 0.0, r.width};
+    geometricSums(c.free / c.total, r.width, run.s1, run.s2);
+    runs.push_back(run);
+    for (const ClassLogOdds& e : *r.log_odds)
       if (std::find(stored.begin(), stored.end(), e.class_id) == stored.end()) stored.push_back(e.class_id);
   }
 
@@ -96,14 +100,10 @@ double rayInformation(const SrleRay& ray, const SemanticModel& model) {
     double information = 0.0, log_rho_free = 0.0, beta_free = 0.0;
     for (size_t q = 0; q < runs.size(); ++q) {
       const Run& run = runs[q];
-      const SemanticLogOdds& h = ray.runs[q].log_odds;
-      const double w_k = k ? run.weights.weightOf(h, k) : run.weights.others_share;
+      const double w_k = k ? run.weights.weightOf(*ray.runs[q].log_odds, k) : run.weights.others_share;
       if (w_k > 0.0) {
-        const double pi_k = w_k / run.weights.total;
         const double f_hit = logRatio(run.weights, model.phi_plus, model.psi_plus, w_k);
-        double s1, s2;
-        geometricSums(std::exp(run.log_free), run.width, s1, s2);
-        information += std::exp(log_rho_free) * pi_k * ((f_hit + beta_free) * s1 + run.f_miss * s2);
+        information += std::exp(log_rho_free) * (w_k / run.weights.total) * ((f_hit + beta_free) * run.s1 + run.f_miss * run.s2);
       }
       beta_free += run.width * run.f_miss;
       log_rho_free += run.width * run.log_free;
@@ -123,12 +123,16 @@ double binaryRayInformation(const SrleRay& ray, const SemanticSensorModel& senso
   // stored, all occupied mass in `others`.
   SrleRay binary;
   binary.elements = ray.elements;
+  std::vector<SemanticLogOdds> occupancy;  // storage for the runs' log-odds
+  occupancy.reserve(ray.runs.size());
   for (const SrleRun& r : ray.runs) {
-    const SemanticLogOdds occupancy(r.log_odds.occupancyLogOdds());
-    if (!binary.runs.empty() && binary.runs.back().log_odds == occupancy)
+    const SemanticLogOdds h(r.log_odds->occupancyLogOdds());
+    if (!binary.runs.empty() && *binary.runs.back().log_odds == h) {
       binary.runs.back().width += r.width;
-    else
-      binary.runs.push_back({r.width, occupancy});
+    } else {
+      occupancy.push_back(h);
+      binary.runs.push_back({r.width, &occupancy.back()});
+    }
   }
   return rayInformation(binary, SemanticModel::make(sensor, 1, 1));
 }
@@ -140,10 +144,10 @@ double rayInformationPerElement(const SrleRay& ray, const SemanticModel& model,
   std::vector<std::vector<double>> cells;
   for (const SrleRun& r : ray.runs) {
     std::vector<double> h(K + 1, 0.0);
-    const int rest = static_cast<int>(K) - r.log_odds.size();
+    const int rest = static_cast<int>(K) - r.log_odds->size();
     for (size_t k = 0; k < K; ++k) {
-      const ClassLogOdds* e = r.log_odds.find(palette_ids[k]);
-      h[k + 1] = e ? e->log_odds : r.log_odds.others() - std::log(static_cast<double>(rest));
+      const ClassLogOdds* e = r.log_odds->find(palette_ids[k]);
+      h[k + 1] = e ? e->log_odds : r.log_odds->others() - std::log(static_cast<double>(rest));
     }
     for (int j = 0; j < r.width; ++j) cells.push_back(h);
   }

@@ -9,63 +9,150 @@ namespace {
 
 /// The deepest node covering `key` and its depth; nullptr with the depth of the
 /// unknown cube when the key lies in unknown space.
-const SemanticOcTreeNode* leafAt(const SemanticOcTree& tree, const octomap::OcTreeKey& key, unsigned& depth) {
-  const SemanticOcTreeNode* node = tree.getRoot();
-  depth = 0;
-  if (node == nullptr) return nullptr;
-  const unsigned max_depth = tree.getTreeDepth();
-  while (depth < max_depth && tree.nodeHasChildren(node)) {
-    const unsigned pos = octomap::computeChildIdx(key, static_cast<int>(max_depth - 1 - depth));
-    ++depth;
-    if (!tree.nodeChildExists(node, pos)) return nullptr;  // the unknown child cube at `depth`
-    node = tree.getNodeChild(node, pos);
+/// Finds the deepest node covering a key, starting from the deepest ancestor it
+/// shares with the previous lookup: consecutive cubes along a ray are neighbours, so
+/// most lookups descend only a few levels.
+class LeafFinder {
+ public:
+  explicit LeafFinder(const SemanticOcTree& tree) : tree_(tree), max_depth_(tree.getTreeDepth()) {
+    path_[0] = tree.getRoot();
   }
-  return node;
-}
+  /// The node, or nullptr in unknown space; `depth` is that of the node or unknown cube.
+  const SemanticOcTreeNode* find(const octomap::OcTreeKey& key, unsigned& depth) {
+    if (path_[0] == nullptr) {
+      depth = 0;
+      return nullptr;
+    }
+    // Depth of the deepest cube holding both this key and the previous one.
+    unsigned differing = 0;
+    for (int a = 0; a < 3; ++a) differing |= static_cast<unsigned>(key.k[a] ^ last_.k[a]);
+    unsigned common = max_depth_;
+    while (differing) {
+      differing >>= 1;
+      --common;
+    }
+    depth = std::min(common, last_depth_);
+    const SemanticOcTreeNode* node = path_[depth];
+    last_ = key;
+    while (depth < max_depth_) {
+      const unsigned pos = octomap::computeChildIdx(key, static_cast<int>(max_depth_ - 1 - depth));
+      if (!tree_.nodeChildExists(node, pos)) {
+        last_depth_ = depth;
+        // A leaf (no children at all), or an inner node whose child cube is unknown.
+        if (!tree_.nodeHasChildren(node)) return node;
+        ++depth;
+        return nullptr;
+      }
+      node = tree_.getNodeChild(node, pos);
+      path_[++depth] = node;
+    }
+    last_depth_ = depth;
+    return node;
+  }
+
+ private:
+  const SemanticOcTree& tree_;
+  const unsigned max_depth_;
+  const SemanticOcTreeNode* path_[17];  ///< the nodes from the root to the last lookup
+  unsigned last_depth_ = 0;             ///< deepest valid entry of path_
+  octomap::OcTreeKey last_;
+};
+
+/// The voxels a ray visits, in order, as octomap's computeRayKeys walks them (a 3-D
+/// DDA, Amanatides & Woo), followed by the end voxel.
+class ElementWalk {
+ public:
+  ElementWalk(const SemanticOcTree& tree, const octomap::point3d& origin, const octomap::point3d& end,
+              const octomap::OcTreeKey& origin_key, const octomap::OcTreeKey& end_key)
+      : current_(origin_key), end_(end_key), last_(origin_key == end_key) {
+    octomap::point3d direction = end - origin;
+    length_ = direction.norm();
+    direction /= static_cast<float>(length_);
+    for (int i = 0; i < 3; ++i) {
+      step_[i] = direction(i) > 0.0f ? 1 : (direction(i) < 0.0f ? -1 : 0);
+      if (step_[i] != 0) {
+        const double border = tree.keyToCoord(current_[i]) + static_cast<float>(step_[i] * tree.getResolution() * 0.5);
+        t_max_[i] = (border - origin(i)) / direction(i);
+        t_delta_[i] = tree.getResolution() / std::fabs(direction(i));
+      } else {
+        t_max_[i] = t_delta_[i] = std::numeric_limits<double>::max();
+      }
+    }
+    if (last_) current_ = end_;
+  }
+  const octomap::OcTreeKey& key() const { return current_; }
+  /// Moves to the next element; false after the end voxel.
+  bool next() {
+    if (last_) return false;
+    const int dim = t_max_[0] < t_max_[1] ? (t_max_[0] < t_max_[2] ? 0 : 2) : (t_max_[1] < t_max_[2] ? 1 : 2);
+    current_[dim] += step_[dim];
+    t_max_[dim] += t_delta_[dim];
+    // As computeRayKeys: the walk ends on the end voxel, or, when discretisation
+    // errors step past it, once the ray's length is exceeded; the end voxel closes it.
+    if (current_ == end_ || std::min(std::min(t_max_[0], t_max_[1]), t_max_[2]) > length_) {
+      current_ = end_;
+      last_ = true;
+    }
+    return true;
+  }
+
+ private:
+  octomap::OcTreeKey current_, end_;
+  bool last_;
+  int step_[3];
+  double t_max_[3], t_delta_[3], length_;
+};
 
 }  // namespace
 
-SrleRay castSrleRay(const SemanticOcTree& tree, const octomap::point3d& origin, const octomap::point3d& direction,
-                    double max_range, std::vector<octomap::OcTreeKey>* element_keys) {
+SrleRay SrleRayCaster::cast(const octomap::point3d& origin, const octomap::point3d& direction, double max_range,
+                            std::vector<octomap::OcTreeKey>* element_keys) const {
   SrleRay ray;
   if (element_keys) element_keys->clear();
   const double norm = direction.norm();
-  octomap::OcTreeKey key;
-  if (!(norm > 0.0) || !std::isfinite(norm) || !(max_range > 0.0) || !tree.coordToKeyChecked(origin, key)) return ray;
-  const octomap::point3d dir = direction * static_cast<float>(1.0 / norm);
-  const octomap::point3d end = origin + dir * static_cast<float>(max_range);
-  octomap::KeyRay keys;
-  if (!tree.computeRayKeys(origin, end, keys)) return ray;
-  octomap::OcTreeKey end_key;
-  tree.coordToKeyChecked(end, end_key);
+  octomap::OcTreeKey origin_key, end_key;
+  if (!(norm > 0.0) || !std::isfinite(norm) || !(max_range > 0.0) || !std::isfinite(max_range) ||
+      !tree_.coordToKeyChecked(origin, origin_key))
+    return ray;
+  const octomap::point3d end = origin + direction * static_cast<float>(max_range / norm);
+  if (!tree_.coordToKeyChecked(end, end_key)) return ray;
 
-  // Walk the element keys (octomap's own DDA, so N matches its ray casting) and jump
-  // over every element that stays inside the leaf or unknown cube of the last lookup.
-  std::vector<octomap::OcTreeKey> elements(keys.begin(), keys.end());
-  elements.push_back(end_key);
-  const unsigned max_depth = tree.getTreeDepth();
-  size_t i = 0;
-  while (i < elements.size()) {
+  const unsigned max_depth = tree_.getTreeDepth();
+  ElementWalk walk(tree_, origin, end, origin_key, end_key);
+  LeafFinder leaves(tree_);
+  double log_free = 0.0;
+  bool more = true;
+  while (more && log_free >= log_free_limit_) {
+    // One lookup for the leaf (or unknown cube) of the current element, then along
+    // the ray while the elements stay inside it.
+    const octomap::OcTreeKey first = walk.key();
     unsigned depth;
-    const SemanticOcTreeNode* node = leafAt(tree, elements[i], depth);
-    const unsigned shift = max_depth - depth;  // the cube holds keys equal above `shift` bits
+    const SemanticOcTreeNode* node = leaves.find(first, depth);
+    const unsigned shift = max_depth - depth;
     auto inCube = [&](const octomap::OcTreeKey& k) {
       for (int a = 0; a < 3; ++a)
-        if ((k.k[a] >> shift) != (elements[i].k[a] >> shift)) return false;
+        if ((k.k[a] >> shift) != (first.k[a] >> shift)) return false;
       return true;
     };
-    size_t j = i + 1;
-    while (j < elements.size() && inCube(elements[j])) ++j;
-    const SemanticLogOdds& h = node ? node->semantics() : tree.prior();
-    const int width = static_cast<int>(j - i);
-    if (!ray.runs.empty() && ray.runs.back().log_odds == h)
+    int width = 0;
+    do {
+      if (element_keys) element_keys->push_back(walk.key());
+      ++width;
+      more = walk.next();
+    } while (more && inCube(walk.key()));
+    const SemanticLogOdds* h = node ? &node->semantics() : &tree_.prior();
+    if (!ray.runs.empty() && (ray.runs.back().log_odds == h || *ray.runs.back().log_odds == *h))
       ray.runs.back().width += width;
     else
       ray.runs.push_back({width, h});
     ray.elements += width;
-    i = j;
+    // log p(free) = -log(1 + exp(occupancy log-odds)) per element; a leaf's value is
+    // its occupancy log-odds.
+    if (log_free_limit_ > -std::numeric_limits<double>::infinity()) {
+      const double occupancy = node ? node->getLogOdds() : prior_occupancy_;
+      log_free -= width * std::log1p(std::exp(occupancy));
+    }
   }
-  if (element_keys) element_keys->swap(elements);
   return ray;
 }
 

@@ -14,7 +14,9 @@ RayObjective rayObjectiveFromString(const std::string& name) {
 
 TrajectoryInformation::TrajectoryInformation(const SemanticOcTree& tree, SensorPattern pattern,
                                              TrajectoryInformationOptions options)
-    : tree_(tree), pattern_(std::move(pattern)), options_(options) {}
+    : tree_(tree), pattern_(std::move(pattern)), options_(options), caster_(tree) {
+  caster_.setLogFreeLimit(kLogFreeLimit);
+}
 
 double TrajectoryInformation::rayValue(const SrleRay& ray) const {
   return options_.objective == RayObjective::kSsmi ? rayInformation(ray, tree_.model())
@@ -30,10 +32,10 @@ double TrajectoryInformation::evaluate(const std::vector<Eigen::Isometry3d>& pos
     const Eigen::Vector3d p = pose.translation();
     const octomap::point3d origin(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z()));
     for (const Eigen::Vector3d& d : pattern_.worldDirections(pose)) {
-      const SrleRay ray = castSrleRay(tree_, origin,
-                                      octomap::point3d(static_cast<float>(d.x()), static_cast<float>(d.y()),
-                                                       static_cast<float>(d.z())),
-                                      pattern_.max_range, &keys_);
+      const SrleRay ray = caster_.cast(origin,
+                                       octomap::point3d(static_cast<float>(d.x()), static_cast<float>(d.y()),
+                                                        static_cast<float>(d.z())),
+                                       pattern_.max_range, &keys_);
       if (ray.elements == 0) continue;
       // The elements beyond the shared near range must be new to this trajectory.
       size_t first_far = 0;

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <deque>
 #include <random>
 
 #include "semantic_octomap/morton.h"
@@ -62,18 +63,31 @@ TEST(SemanticInformation, LogRatioIsTheKlDivergence) {
   }
 }
 
-SrleRay randomRay(std::mt19937& rng, int K, int max_width) {
+/// A hand-made SRLE ray with the storage its runs point to.
+struct OwnedRay {
+  OwnedRay() = default;
+  OwnedRay(const OwnedRay&) = delete;
+  OwnedRay(OwnedRay&&) = default;  // deque elements keep their addresses
+  void add(int width, const SemanticLogOdds& h) {
+    storage.push_back(h);
+    ray.runs.push_back({width, &storage.back()});
+    ray.elements += width;
+  }
+  std::deque<SemanticLogOdds> storage;
   SrleRay ray;
+};
+
+OwnedRay randomRay(std::mt19937& rng, int K, int max_width) {
+  OwnedRay owned;
   const int runs = 1 + static_cast<int>(rng() % 6);
   for (int q = 0; q < runs; ++q) {
     const int width = 1 + static_cast<int>(rng() % max_width);
     // Mostly free-ish runs, so later runs still matter.
     SemanticLogOdds h = randomCell(rng, K, 3, 2.0);
     if (rng() % 2) h = SemanticLogOdds(static_cast<float>(-1.5 - (rng() % 30) / 10.0));
-    ray.runs.push_back({width, h});
-    ray.elements += width;
+    owned.add(width, h);
   }
-  return ray;
+  return owned;
 }
 
 TEST(SemanticInformation, ClosedFormEqualsElementByElement) {
@@ -81,7 +95,8 @@ TEST(SemanticInformation, ClosedFormEqualsElementByElement) {
   for (int trial = 0; trial < 200; ++trial) {
     const int K = 1 + static_cast<int>(rng() % 6);
     const SemanticModel model = SemanticModel::make(SemanticSensorModel(), K, 3);
-    const SrleRay ray = randomRay(rng, K, trial % 4 == 0 ? 400 : 12);  // wide runs take the series / closed forms
+    const OwnedRay owned = randomRay(rng, K, trial % 4 == 0 ? 400 : 12);  // wide runs take the series / closed forms
+    const SrleRay& ray = owned.ray;
     const double reference = rayInformationPerElement(ray, model, ids(K));
     ASSERT_NEAR(rayInformation(ray, model), reference, 1e-8 + 1e-8 * reference) << "trial " << trial;
     ASSERT_GT(reference, 0.0);
@@ -91,10 +106,10 @@ TEST(SemanticInformation, ClosedFormEqualsElementByElement) {
 TEST(SemanticInformation, SafeForNearlyCertainFreeSpaceAndLongRuns) {
   const SemanticModel model = SemanticModel::make(SemanticSensorModel(), 4, 3);
   for (float free_log_odds : {-8.0f, -14.0f, -20.0f}) {
-    SrleRay ray;
-    ray.runs.push_back({100000, SemanticLogOdds(free_log_odds)});  // p(free) -> 1
-    ray.runs.push_back({3, SemanticLogOdds(0.0f)});
-    ray.elements = 100003;
+    OwnedRay owned;
+    owned.add(100000, SemanticLogOdds(free_log_odds));  // p(free) -> 1
+    owned.add(3, SemanticLogOdds(0.0f));
+    const SrleRay& ray = owned.ray;
     const double closed = rayInformation(ray, model);
     ASSERT_TRUE(std::isfinite(closed));
     EXPECT_NEAR(closed, rayInformationPerElement(ray, model, ids(4)), 1e-6 * closed) << free_log_odds;
@@ -111,10 +126,10 @@ TEST(SemanticInformation, UncertainClassesAreWorthMore) {
   SemanticLogOdds a, b;
   a.assign(sure, 2, SemanticLogOdds::kEmpty);
   b.assign(torn, 2, SemanticLogOdds::kEmpty);
-  SrleRay ray_a, ray_b;
-  ray_a.runs.push_back({1, a});
-  ray_b.runs.push_back({1, b});
-  EXPECT_GT(rayInformation(ray_b, model), rayInformation(ray_a, model));
+  OwnedRay ray_a, ray_b;
+  ray_a.add(1, a);
+  ray_b.add(1, b);
+  EXPECT_GT(rayInformation(ray_b.ray, model), rayInformation(ray_a.ray, model));
 }
 
 // The binary baseline cannot tell a certain class from an uncertain one (Fig. 4.1c),
@@ -128,17 +143,18 @@ TEST(SemanticInformation, BinaryBaselineSeesOnlyOccupancy) {
   SemanticLogOdds a, b;
   a.assign(sure, 2, SemanticLogOdds::kEmpty);
   b.assign(torn, 2, SemanticLogOdds::kEmpty);
-  SrleRay ray_a, ray_b;
-  ray_a.runs = {{3, SemanticLogOdds(-1.0f)}, {1, a}};
-  ray_b.runs = {{3, SemanticLogOdds(-1.0f)}, {1, b}};
-  ray_a.elements = ray_b.elements = 4;
-  EXPECT_NEAR(binaryRayInformation(ray_a, sensor), binaryRayInformation(ray_b, sensor), 1e-6);
-  EXPECT_GT(binaryRayInformation(ray_a, sensor), 0.0);
+  OwnedRay ray_a, ray_b;
+  ray_a.add(3, SemanticLogOdds(-1.0f));
+  ray_a.add(1, a);
+  ray_b.add(3, SemanticLogOdds(-1.0f));
+  ray_b.add(1, b);
+  EXPECT_NEAR(binaryRayInformation(ray_a.ray, sensor), binaryRayInformation(ray_b.ray, sensor), 1e-6);
+  EXPECT_GT(binaryRayInformation(ray_a.ray, sensor), 0.0);
 
   std::mt19937 rng(4);
   for (int trial = 0; trial < 50; ++trial) {
-    const SrleRay ray = randomRay(rng, 1, 30);
-    ASSERT_NEAR(binaryRayInformation(ray, sensor), rayInformation(ray, SemanticModel::make(sensor, 1, 1)), 1e-9);
+    const OwnedRay owned = randomRay(rng, 1, 30);
+    ASSERT_NEAR(binaryRayInformation(owned.ray, sensor), rayInformation(owned.ray, SemanticModel::make(sensor, 1, 1)), 1e-9);
   }
 }
 
@@ -174,12 +190,18 @@ TEST(SrleRay, RunsFollowTheTreeAndCountOctomapElements) {
   }
   size_t e = 0;
   for (const SrleRun& r : ray.runs)
-    for (int j = 0; j < r.width && e < expected.size(); ++j, ++e) ASSERT_EQ(r.log_odds, *expected[e]) << "element " << e;
+    for (int j = 0; j < r.width && e < expected.size(); ++j, ++e) ASSERT_EQ(*r.log_odds, *expected[e]) << "element " << e;
   // Consecutive runs differ (else they would have been merged).
-  for (size_t q = 1; q < ray.runs.size(); ++q) EXPECT_NE(ray.runs[q].log_odds, ray.runs[q - 1].log_odds);
+  for (size_t q = 1; q < ray.runs.size(); ++q) EXPECT_NE(*ray.runs[q].log_odds, *ray.runs[q - 1].log_odds);
   const double information = rayInformation(ray, tree.model());
   EXPECT_GT(information, 0.0);
   EXPECT_TRUE(std::isfinite(information));
+  // A ray stopped where it is surely blocked loses (almost) no information.
+  SrleRayCaster stopping(tree);
+  stopping.setLogFreeLimit(-12.0);
+  const SrleRay stopped = stopping.cast(origin, direction, range);
+  EXPECT_LT(stopped.elements, ray.elements);
+  EXPECT_NEAR(rayInformation(stopped, tree.model()), information, 1e-4 * information);
   // Bad input: an empty ray.
   EXPECT_EQ(castSrleRay(tree, origin, octomap::point3d(0, 0, 0), range).elements, 0);
   EXPECT_EQ(castSrleRay(tree, octomap::point3d(1e7f, 0, 0), direction, range).elements, 0);

@@ -30,6 +30,10 @@ struct TrajectoryInformationOptions {
 /// near range) is skipped.
 class TrajectoryInformation {
  public:
+  /// Rays stop once they get farther with a probability below e^-25: the rest of a
+  /// ray adds less than 1e-10 of its information (and counts no voxels against 4.5).
+  static constexpr double kLogFreeLimit = -25.0;
+
   TrajectoryInformation(const SemanticOcTree& tree, SensorPattern pattern, TrajectoryInformationOptions options = {});
 
   /// Information [nats] of observing from every pose (world_T_sensor) in turn.
@@ -43,6 +47,7 @@ class TrajectoryInformation {
   const SemanticOcTree& tree_;
   SensorPattern pattern_;
   TrajectoryInformationOptions options_;
+  SrleRayCaster caster_;
   MortonHashIndex counted_;
   std::vector<octomap::OcTreeKey> keys_;
   size_t rays_used_ = 0, rays_skipped_ = 0;
