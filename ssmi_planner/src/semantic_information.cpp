@@ -81,9 +81,11 @@ double rayInformation(const SrleRay& ray, const SemanticModel& model) {
     double log_free, f_miss, s1, s2;
     int width;
   };
-  std::vector<Run> runs;
-  runs.reserve(ray.runs.size());
-  std::vector<uint16_t> stored;  // classes some run stores explicitly
+  // Reused between calls: a planner evaluates thousands of rays per pose.
+  thread_local std::vector<Run> runs;
+  thread_local std::vector<uint16_t> stored;  // classes some run stores explicitly
+  runs.clear();
+  stored.clear();
   for (const SrleRun& r : ray.runs) {
     const CellWeights c(*r.log_odds, K);
     Run run{c, std::log(c.free / c.total), logRatio(c, model.phi_minus, 0.0, 0.0), 0.0, 0.0, r.width};
