@@ -6,3 +6,8 @@
     <description>Labelled clouds and tf to a semantic octree; publishes map, markers, projected map and statistics.</description>
   </class>
 </library>
+<library path="lib/libroam_sim_nodelets">
+  <class name="roam/SimRobot" type="roam::SimRobotNodelet" base_class_type="nodelet::Nodelet">
+    <description>One simulated robot: a labelled voxel world, a differential drive driven by cmd_vel, odom, tf, ground truth and an RGB-D-semantic camera (depth, labels, RGB with AprilTag, camera_info).</description>
+  </class>
+</library>

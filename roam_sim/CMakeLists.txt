@@ -1,5 +1,6 @@
-# roam_sim: simulated worlds, robots and an RGB-D-semantic camera (ROS-free core; the
-# robot nodelet, ground-truth metrics and launch files are still to come).
+# roam_sim: simulated worlds, robots and an RGB-D-semantic camera (ROS-free core) and
+# the robot nodelet roam/SimRobot (launch/sim_robot.launch); ground-truth metrics are
+# still to come.
 
 # --- worlds: labelled voxel worlds, procedural village / office, .bt/.ot loading ---
 find_package(octomap REQUIRED)
@@ -80,3 +81,15 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_diff_drive test/test_diff_drive.cpp)
   target_link_libraries(test_diff_drive roam_sim_robot GTest::gtest_main)
 endif()
+
+# --- ROS: the robot nodelet ---
+# roam/SimRobot: world + differential drive + RGB-D-semantic camera of one robot
+# (nodelet_plugins.xml). The class palette is read with semantic_octomap's paletteFromParam.
+add_library(roam_sim_nodelets src/ros/sim_robot_nodelet.cpp)
+target_include_directories(roam_sim_nodelets PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(roam_sim_nodelets roam_sim_worlds roam_sim_camera roam_sim_robot roam_semantic_octomap_ros
+                      ${catkin_LIBRARIES})
+add_dependencies(roam_sim_nodelets ${roam_EXPORTED_TARGETS})
+install(TARGETS roam_sim_nodelets
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})

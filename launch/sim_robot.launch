@@ -1,0 +1,40 @@
+<launch>
+  <!-- One simulated robot (roam/SimRobot): a labelled voxel world, a differential drive
+       driven by robot_id/cmd_vel, odom, tf, ground truth and the RGB-D-semantic camera
+       (robot_id/camera/{depth,labels,rgb}/image, camera/depth/camera_info), in a nodelet
+       manager in namespace robot_id. The world is built inside each robot's nodelet.
+       Example: roslaunch roam sim_robot.launch robot_id:=robot2 world:=village start_y:=1.5 -->
+  <arg name="robot_id" default="robot1" doc="robot namespace; frames robot_id/odom, robot_id/base_link, robot_id/camera"/>
+  <arg name="world" default="office" doc="'office', 'village' or a path to an OctoMap .bt / .ot file"/>
+  <arg name="world_seed" default="0" doc="seed of the procedural world (the same for every robot of a team)"/>
+  <arg name="world_size" default="0" doc="[m] edge of the procedural world; 0: 30 (office) / 100 (village)"/>
+  <arg name="class_rules" default="" doc="height rule file labelling a .bt / .ot world; empty: floor / wall / ceiling"/>
+  <arg name="seed" default="1" doc="seed of this robot's sensor noise"/>
+  <arg name="start_x" default="0.0"/>
+  <arg name="start_y" default="0.0"/>
+  <arg name="start_yaw" default="0.0"/>
+  <arg name="odom_offset_x" default="0.0" doc="world -> robot_id/odom transform (to test frame alignment)"/>
+  <arg name="odom_offset_y" default="0.0"/>
+  <arg name="odom_offset_yaw" default="0.0"/>
+  <arg name="classes" doc="class palette YAML; default: classes_village.yaml for the village, classes_office.yaml otherwise"
+       default="$(eval find('roam') + '/config/classes_' + ('village' if arg('world') == 'village' else 'office') + '.yaml')"/>
+
+  <group ns="$(arg robot_id)">
+    <node pkg="nodelet" type="nodelet" name="sim_manager" args="manager" output="screen"/>
+    <node pkg="nodelet" type="nodelet" name="sim_robot" args="load roam/SimRobot sim_manager" output="screen">
+      <rosparam file="$(arg classes)" command="load"/>
+      <param name="robot_id" value="$(arg robot_id)"/>
+      <param name="world" value="$(arg world)"/>
+      <param name="world_seed" value="$(arg world_seed)"/>
+      <param name="world_size" value="$(arg world_size)"/>
+      <param name="class_rules" value="$(arg class_rules)"/>
+      <param name="seed" value="$(arg seed)"/>
+      <param name="start_x" value="$(arg start_x)"/>
+      <param name="start_y" value="$(arg start_y)"/>
+      <param name="start_yaw" value="$(arg start_yaw)"/>
+      <param name="odom_offset_x" value="$(arg odom_offset_x)"/>
+      <param name="odom_offset_y" value="$(arg odom_offset_y)"/>
+      <param name="odom_offset_yaw" value="$(arg odom_offset_yaw)"/>
+    </node>
+  </group>
+</launch>
