@@ -21,7 +21,7 @@ target_link_libraries(roam_sim_worlds PUBLIC Eigen3::Eigen PRIVATE ${OCTOMAP_LIB
 
 # Rays and camera frames per second in the village: rosrun roam bench_world_raycast [seed] [size_m]
 add_executable(bench_world_raycast tools/bench_world_raycast.cpp)
-target_link_libraries(bench_world_raycast roam_sim_worlds)
+target_link_libraries(bench_world_raycast roam_sim_worlds roam_sim_camera)
 set_target_properties(bench_world_raycast PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
 
 install(TARGETS roam_sim_worlds bench_world_raycast

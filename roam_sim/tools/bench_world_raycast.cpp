@@ -1,7 +1,9 @@
-// Ray casting speed in the procedural village on one core: rays per second and pinhole
-// camera frames per second (90 degree horizontal FoV, 10 m max range) against the
+// Ray casting speed in the procedural village on one core: rays per second, pinhole
+// depth frames per second and full RGB-D-semantic frames per second (roam::sim::render
+// with noise and shading; 90 degree horizontal FoV, 10 m max range) against the
 // simulator's targets (>= 30 Hz at 160x120 and >= 2 Hz at 640x480 per robot).
 // Usage: bench_world_raycast [seed=1] [size_m=100]; prints `name: value` lines.
+#include "roam_sim/rgbd_camera.h"
 #include "roam_sim/village_world.h"
 
 #include <Eigen/Geometry>
@@ -65,6 +67,25 @@ double framesPerSecond(const VoxelWorld& world, const std::vector<Eigen::Vector3
   return frames / elapsed;
 }
 
+/// Full camera frames (roam::sim::render: ray casting, range noise, misclassification,
+/// shaded RGB) per second from the same poses, for at least min_seconds.
+double renderedFramesPerSecond(const VoxelWorld& world, int width, int height, const std::vector<Eigen::Isometry3d>& cams,
+                               double min_seconds) {
+  const roam::sim::CameraModel camera = roam::sim::CameraModel::fromHorizontalFov(width, height, M_PI / 2, 10.0, 10.0);
+  roam::sim::Appearance look;
+  for (uint16_t id = 1; id <= 9; ++id)
+    look.classes.push_back({id, {{static_cast<uint8_t>(25 * id), static_cast<uint8_t>(200 - 15 * id), 90}}});
+  const roam::sim::RenderNoise noise;  // 0.1 m, 5% misclassification
+  std::size_t frames = 0;
+  const Clock::time_point start = Clock::now();
+  while (frames < cams.size() || seconds(start, Clock::now()) < min_seconds) {
+    const Eigen::Isometry3d optical = cams[frames % cams.size()] * roam::sim::cameraBodyToOptical();
+    roam::sim::render(world, camera, optical, {}, look, noise, frames);
+    ++frames;
+  }
+  return frames / seconds(start, Clock::now());
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -92,6 +113,12 @@ int main(int argc, char** argv) {
     std::printf("camera_%dx%d_rays_per_s: %.0f\n", c.w, c.h, fps * c.w * c.h);
     std::printf("camera_%dx%d_hit_fraction: %.3f\n", c.w, c.h, hit_fraction);
     std::printf("camera_%dx%d_target_hz: %.0f (%s)\n", c.w, c.h, c.target_hz, met ? "met" : "missed");
+    // The whole RGB-D-semantic frame, as roam/SimRobot publishes it.
+    const double rendered = renderedFramesPerSecond(world, c.w, c.h, cams, 2.0);
+    const bool rendered_met = rendered >= c.target_hz;
+    all_met = all_met && rendered_met;
+    std::printf("rendered_%dx%d_hz: %.1f\n", c.w, c.h, rendered);
+    std::printf("rendered_%dx%d_target_hz: %.0f (%s)\n", c.w, c.h, c.target_hz, rendered_met ? "met" : "missed");
   }
   std::printf("targets: %s\n", all_met ? "met" : "missed");
   return all_met ? 0 : 1;
