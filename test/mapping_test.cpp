@@ -44,6 +44,7 @@
 
 #include <unistd.h>
 
+#include "ros_test_support.h"
 #include "semantic_octomap/map_codec.h"
 #include "semantic_octomap/semantic_octree.h"
 #include "tools/synthetic_scene.h"
@@ -61,14 +62,7 @@ constexpr double kConnectTimeout = 30.0;  // [s] nodelets loading, topics connec
 constexpr double kMapTimeout = 30.0;      // [s] all frames inserted
 constexpr double kLogTimeout = 5.0;       // [s] an error reaching /rosout
 
-bool waitFor(const std::function<bool()>& condition, double seconds) {
-  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(seconds);
-  while (ros::ok() && ros::WallTime::now() < deadline) {
-    if (condition()) return true;
-    ros::WallDuration(0.02).sleep();
-  }
-  return condition();
-}
+using roam::test::waitFor;
 
 tf2::Transform toTf(const geometry_msgs::Transform& t) {
   return tf2::Transform(tf2::Quaternion(t.rotation.x, t.rotation.y, t.rotation.z, t.rotation.w),
@@ -172,10 +166,7 @@ class Harness {
                                                          std::lock_guard<std::mutex> lock(mutex_);
                                                          grid_ = m;
                                                        });
-    rosout_sub_ = nh_.subscribe<rosgraph_msgs::Log>("/rosout", 1000, [this](const rosgraph_msgs::Log::ConstPtr& m) {
-      std::lock_guard<std::mutex> lock(mutex_);
-      log_.push_back(*m);
-    });
+    rosout_ = std::make_unique<roam::test::RosoutRecord>(nh_);
   }
 
   const Recording& recording() const { return recording_; }
@@ -199,29 +190,17 @@ class Harness {
     std::lock_guard<std::mutex> lock(mutex_);
     return grid_;
   }
-  size_t logSize() {
-    std::lock_guard<std::mutex> lock(mutex_);
-    return log_.size();
-  }
+  size_t logSize() { return rosout_->size(); }
   /// An ERROR (or FATAL) on /rosout since log position `from` whose text matches
   /// every pattern; waits up to kLogTimeout. Returns the message or "".
   std::string waitForError(size_t from, const std::vector<std::regex>& patterns) {
-    std::string found;
-    waitFor(
-        [&] {
-          std::lock_guard<std::mutex> lock(mutex_);
-          for (size_t i = from; i < log_.size(); ++i) {
-            if (log_[i].level < rosgraph_msgs::Log::ERROR) continue;
-            if (std::all_of(patterns.begin(), patterns.end(),
-                            [&](const std::regex& r) { return std::regex_search(log_[i].msg, r); })) {
-              found = log_[i].msg;
-              return true;
-            }
-          }
-          return false;
+    return rosout_->waitForError(
+        from,
+        [&](const rosgraph_msgs::Log& m) {
+          return std::all_of(patterns.begin(), patterns.end(),
+                             [&](const std::regex& r) { return std::regex_search(m.msg, r); });
         },
         kLogTimeout);
-    return found;
   }
 
   /// get_map; an assertion failure (and false) when the service does not answer.
@@ -316,11 +295,11 @@ class Harness {
   Recording recording_;
   bool played_ = false;
   ::testing::AssertionResult play_result_ = ::testing::AssertionFailure() << "not played";
-  ros::Subscriber stats_sub_, grid_sub_, rosout_sub_;
+  ros::Subscriber stats_sub_, grid_sub_;
+  std::unique_ptr<roam::test::RosoutRecord> rosout_;
   std::mutex mutex_;
   roam::MapStats::ConstPtr stats_;
   nav_msgs::OccupancyGrid::ConstPtr grid_;
-  std::vector<rosgraph_msgs::Log> log_;
 };
 
 Harness* harness = nullptr;

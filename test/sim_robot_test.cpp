@@ -11,6 +11,8 @@
 #include <geometry_msgs/PoseStamped.h>
 #include <geometry_msgs/Twist.h>
 #include <gtest/gtest.h>
+
+#include "ros_test_support.h"
 #include <nav_msgs/Odometry.h>
 #include <ros/ros.h>
 #include <rosgraph_msgs/Log.h>
@@ -37,14 +39,7 @@ const std::string kNs = "/robot1";
 constexpr double kConnectTimeout = 40.0;  // [s] the world being built, the nodelet loading
 constexpr double kLogTimeout = 5.0;       // [s] an error reaching /rosout
 
-bool waitFor(const std::function<bool()>& condition, double seconds) {
-  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(seconds);
-  while (ros::ok() && ros::WallTime::now() < deadline) {
-    if (condition()) return true;
-    ros::WallDuration(0.02).sleep();
-  }
-  return condition();
-}
+using roam::test::waitFor;
 
 struct Pose2 {
   double x = 0, y = 0, yaw = 0;
@@ -98,10 +93,7 @@ class SimRobotTest : public ::testing::Test {
                                                          std::lock_guard<std::mutex> lock(mutex_);
                                                          frames_[m->header.stamp].info = m;
                                                        });
-    rosout_sub_ = nh_.subscribe<rosgraph_msgs::Log>("/rosout", 1000, [this](const rosgraph_msgs::Log::ConstPtr& m) {
-      std::lock_guard<std::mutex> lock(mutex_);
-      log_.push_back(m);
-    });
+    rosout_ = std::make_unique<roam::test::RosoutRecord>(nh_);
     ASSERT_TRUE(waitFor([this] { return latestTruth() && latestOdom() && cmd_pub_.getNumSubscribers() > 0; },
                         kConnectTimeout))
         << "no ground_truth_pose / odom from " << kNs << ", or nobody subscribes cmd_vel, within " << kConnectTimeout
@@ -151,14 +143,17 @@ class SimRobotTest : public ::testing::Test {
     }
   }
 
-  /// Whether an ERROR (or FATAL) on /rosout from the simulator mentions `text`.
+  /// Whether an ERROR (or FATAL) on /rosout from the simulator mentions `text`
+  /// (waits up to kLogTimeout).
   bool errorLogged(const std::string& text) {
-    std::lock_guard<std::mutex> lock(mutex_);
-    for (const rosgraph_msgs::Log::ConstPtr& m : log_)
-      if (m->level >= rosgraph_msgs::Log::ERROR && m->name.rfind(kNs + "/", 0) == 0 &&
-          m->msg.find(text) != std::string::npos)
-        return true;
-    return false;
+    return !rosout_
+                ->waitForError(
+                    0,
+                    [&](const rosgraph_msgs::Log& m) {
+                      return m.name.rfind(kNs + "/", 0) == 0 && m.msg.find(text) != std::string::npos;
+                    },
+                    kLogTimeout)
+                .empty();
   }
 
   ros::NodeHandle nh_;
@@ -167,12 +162,12 @@ class SimRobotTest : public ::testing::Test {
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
   Pose2 offset_;
   ros::Publisher cmd_pub_;
-  ros::Subscriber truth_sub_, odom_sub_, depth_sub_, labels_sub_, rgb_sub_, info_sub_, rosout_sub_;
+  ros::Subscriber truth_sub_, odom_sub_, depth_sub_, labels_sub_, rgb_sub_, info_sub_;
+  std::unique_ptr<roam::test::RosoutRecord> rosout_;
   std::mutex mutex_;
   geometry_msgs::PoseStamped::ConstPtr truth_;
   nav_msgs::Odometry::ConstPtr odom_;
   std::map<ros::Time, CameraFrame> frames_;
-  std::vector<rosgraph_msgs::Log::ConstPtr> log_;
 };
 
 TEST_F(SimRobotTest, ImagesHaveTheDocumentedFormatAndOneStamp) {
@@ -291,7 +286,7 @@ TEST_F(SimRobotTest, NanCmdVelIsDroppedWithAnError) {
   nan.linear.x = std::numeric_limits<double>::quiet_NaN();
   nan.angular.z = 0.2;
   publishFor(nan, 1.0);
-  EXPECT_TRUE(waitFor([this] { return errorLogged("cmd_vel"); }, kLogTimeout))
+  EXPECT_TRUE(errorLogged("cmd_vel"))
       << "no ROS error naming cmd_vel on /rosout within " << kLogTimeout << " s";
   const Pose2 after = toPose2(latestTruth()->pose);
   EXPECT_NEAR(after.x, before.x, 1e-9);
