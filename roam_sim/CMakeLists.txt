@@ -93,3 +93,16 @@ add_dependencies(roam_sim_nodelets ${roam_EXPORTED_TARGETS})
 install(TARGETS roam_sim_nodelets
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+
+# --- ground truth: coverage, per-class precision / recall, entropy of a robot's map ---
+add_library(roam_sim_metrics src/ground_truth_metrics.cpp)
+target_include_directories(roam_sim_metrics PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(roam_sim_metrics PUBLIC roam_semantic_octomap Eigen3::Eigen)
+install(TARGETS roam_sim_metrics
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+if(CATKIN_ENABLE_TESTING)
+  catkin_add_gtest(test_ground_truth_metrics test/test_ground_truth_metrics.cpp)
+  target_include_directories(test_ground_truth_metrics PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/test)
+  target_link_libraries(test_ground_truth_metrics roam_sim_metrics GTest::gtest_main)
+endif()
