@@ -122,6 +122,12 @@ class SimRobotTest : public ::testing::Test {
     return false;
   }
 
+  /// Commands a stop and waits until the base has stood still for half a second.
+  bool standStill() {
+    publishFor(geometry_msgs::Twist(), 0.3);
+    return waitStopped(0.5, 10.0);
+  }
+
   /// Waits until the base has stood still (zero odom twist) for `seconds`.
   bool waitStopped(double seconds, double timeout) {
     ros::WallTime still_since = ros::WallTime::now();
@@ -232,15 +238,13 @@ TEST_F(SimRobotTest, CameraTransformIsAvailable) {
 }
 
 TEST_F(SimRobotTest, DrivesByCmdVelAndOdomAgreesWithGroundTruth) {
-  geometry_msgs::Twist stop;
-  publishFor(stop, 0.3);
-  ASSERT_TRUE(waitStopped(0.5, 10.0)) << "the base does not stand still";
+  ASSERT_TRUE(standStill()) << "the base does not stand still";
   const Pose2 start = toPose2(latestTruth()->pose);
 
   geometry_msgs::Twist forward;
   forward.linear.x = 0.3;
   publishFor(forward, 2.0);
-  publishFor(stop, 0.5);
+  publishFor(geometry_msgs::Twist(), 0.5);
   ASSERT_TRUE(waitStopped(0.5, 10.0)) << "the base does not stop after a zero cmd_vel";
 
   const geometry_msgs::PoseStamped::ConstPtr truth = latestTruth();
@@ -277,9 +281,7 @@ TEST_F(SimRobotTest, DrivesByCmdVelAndOdomAgreesWithGroundTruth) {
 }
 
 TEST_F(SimRobotTest, NanCmdVelIsDroppedWithAnError) {
-  geometry_msgs::Twist stop;
-  publishFor(stop, 0.3);
-  ASSERT_TRUE(waitStopped(0.5, 10.0)) << "the base does not stand still";
+  ASSERT_TRUE(standStill()) << "the base does not stand still";
   const Pose2 before = toPose2(latestTruth()->pose);
 
   geometry_msgs::Twist nan;
