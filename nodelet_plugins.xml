@@ -6,6 +6,14 @@
     <description>Labelled clouds and tf to a semantic octree; publishes map, markers, projected map and statistics.</description>
   </class>
 </library>
+<library path="lib/libroam_ssmi_planner_nodelets">
+  <class name="roam/SsmiPlanner" type="roam::SsmiPlannerNodelet" base_class_type="nodelet::Nodelet">
+    <description>Single-robot exploration (Alg. 3): frontiers of the projected map, A* paths, semantic mutual information along each; publishes the best path, its goal, scored frontiers and exploration_done.</description>
+  </class>
+  <class name="roam/PathFollower" type="roam::PathFollowerNodelet" base_class_type="nodelet::Nodelet">
+    <description>Pure pursuit along planned_path to cmd_vel for a differential drive, with A* re-planning around newly mapped obstacles; reports follower_status.</description>
+  </class>
+</library>
 <library path="lib/libroam_sim_nodelets">
   <class name="roam/SimRobot" type="roam::SimRobotNodelet" base_class_type="nodelet::Nodelet">
     <description>One simulated robot: a labelled voxel world, a differential drive driven by cmd_vel, odom, tf, ground truth and an RGB-D-semantic camera (depth, labels, RGB with AprilTag, camera_info).</description>

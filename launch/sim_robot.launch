@@ -8,6 +8,8 @@
   <arg name="world" default="office" doc="'office', 'village' or a path to an OctoMap .bt / .ot file"/>
   <arg name="world_seed" default="0" doc="seed of the procedural world (the same for every robot of a team)"/>
   <arg name="world_size" default="0" doc="[m] edge of the procedural world; 0: 30 (office) / 100 (village)"/>
+  <arg name="world_door_width" default="0.9" doc="[m] door openings of the office world"/>
+  <arg name="footprint_radius" default="0.5" doc="[m] the base's collision circle (Husky 0.5, Jackal 0.35)"/>
   <arg name="class_rules" default="" doc="height rule file labelling a .bt / .ot world; empty: floor / wall / ceiling"/>
   <arg name="seed" default="1" doc="seed of this robot's sensor noise"/>
   <arg name="start_x" default="0.0"/>
@@ -27,6 +29,8 @@
       <param name="world" value="$(arg world)"/>
       <param name="world_seed" value="$(arg world_seed)"/>
       <param name="world_size" value="$(arg world_size)"/>
+      <param name="world_door_width" value="$(arg world_door_width)"/>
+      <param name="footprint_radius" value="$(arg footprint_radius)"/>
       <param name="class_rules" value="$(arg class_rules)"/>
       <param name="seed" value="$(arg seed)"/>
       <param name="start_x" value="$(arg start_x)"/>

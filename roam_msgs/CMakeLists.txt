@@ -3,6 +3,7 @@
 # before catkin_package(), which is where genmsg needs to run.
 
 add_message_files(FILES
+  FollowerStatus.msg
   MapStats.msg
   SemanticOctomap.msg
 )

@@ -20,6 +20,7 @@ add_library(roam_semantic_octomap
   src/depth_projection.cpp
   src/grid_projection.cpp
   src/occupied_cells.cpp
+  src/shared_semantic_map.cpp
 )
 target_include_directories(roam_semantic_octomap PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}/include ${OCTOMAP_INCLUDE_DIRS})
@@ -52,8 +53,9 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_real_scan_vs_octree test/test_real_scan_vs_octree.cpp)
   catkin_add_gtest(test_depth_projection test/test_depth_projection.cpp)
   catkin_add_gtest(test_map_views test/test_map_views.cpp)
+  catkin_add_gtest(test_shared_semantic_map test/test_shared_semantic_map.cpp)
   foreach(t test_semantic_log_odds test_semantic_octree test_labelled_cloud_integrator test_map_codec
-            test_real_scan_vs_octree test_depth_projection test_map_views)
+            test_real_scan_vs_octree test_depth_projection test_map_views test_shared_semantic_map)
     target_link_libraries(${t} roam_semantic_octomap GTest::gtest_main)
     target_compile_definitions(${t} PRIVATE ROAM_SHARED_DIR="${ROAM_SHARED_DIR}")
   endforeach()
@@ -63,6 +65,7 @@ endif()
 add_library(roam_semantic_octomap_ros
   src/ros/cloud_conversion.cpp
   src/ros/mapping_params.cpp
+  src/ros/semantic_map_source.cpp
 )
 target_include_directories(roam_semantic_octomap_ros PUBLIC ${catkin_INCLUDE_DIRS})
 target_link_libraries(roam_semantic_octomap_ros PUBLIC roam_semantic_octomap ${catkin_LIBRARIES})

@@ -9,6 +9,9 @@ add_library(roam_ssmi_planner
   src/frontiers.cpp
   src/grid_path_planner.cpp
   src/exploration_planner.cpp
+  src/exploration_supervisor.cpp
+  src/pure_pursuit.cpp
+  src/robot_trail.cpp
 )
 target_include_directories(roam_ssmi_planner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 find_package(Eigen3 REQUIRED)
@@ -24,7 +27,10 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_semantic_information test/test_semantic_information.cpp)
   catkin_add_gtest(test_trajectory_information test/test_trajectory_information.cpp)
   catkin_add_gtest(test_exploration test/test_exploration.cpp)
-  foreach(t test_semantic_information test_trajectory_information test_exploration)
+  catkin_add_gtest(test_exploration_supervisor test/test_exploration_supervisor.cpp)
+  catkin_add_gtest(test_pure_pursuit test/test_pure_pursuit.cpp)
+  foreach(t test_semantic_information test_trajectory_information test_exploration test_exploration_supervisor
+            test_pure_pursuit)
     target_link_libraries(${t} roam_ssmi_planner GTest::gtest_main)
   endforeach()
 endif()
@@ -34,3 +40,27 @@ add_executable(bench_information tools/bench_information.cpp)
 target_link_libraries(bench_information roam_ssmi_planner roam_synthetic_scene)
 set_target_properties(bench_information PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
 install(TARGETS bench_information RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+
+# --- ROS: parameter readers and message conversions, the nodelets roam/SsmiPlanner and
+# roam/PathFollower (nodelet_plugins.xml; launch/explore.launch) ---
+add_library(roam_ssmi_planner_ros
+  src/ros/planner_params.cpp
+  src/ros/planner_conversions.cpp
+)
+target_include_directories(roam_ssmi_planner_ros PUBLIC ${catkin_INCLUDE_DIRS})
+target_link_libraries(roam_ssmi_planner_ros PUBLIC roam_ssmi_planner ${catkin_LIBRARIES})
+add_dependencies(roam_ssmi_planner_ros ${roam_EXPORTED_TARGETS})
+
+add_library(roam_ssmi_planner_nodelets
+  src/ros/ssmi_planner_nodelet.cpp
+  src/ros/path_follower_nodelet.cpp
+)
+target_link_libraries(roam_ssmi_planner_nodelets roam_ssmi_planner_ros roam_semantic_octomap_ros)
+install(TARGETS roam_ssmi_planner_ros roam_ssmi_planner_nodelets
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  catkin_add_gtest(test_planner_conversions test/test_planner_conversions.cpp)
+  target_link_libraries(test_planner_conversions roam_ssmi_planner_ros GTest::gtest_main)
+endif()

@@ -22,7 +22,7 @@ constexpr double kThick = 0.2;       // [m] wall thickness
 constexpr double kCorridor = 1.2;    // [m] corridor half width
 constexpr double kPeriod = 14.4;     // [m] between corridors along x: two rows of rooms
 constexpr double kMinDepth = 2.5;    // [m] shallowest row of rooms
-constexpr double kDoorWidth = 0.9;   // [m]
+constexpr double kLeafWidth = 0.9;   // [m] a door leaf; wider openings keep this leaf
 constexpr double kDoorHeight = 2.1;  // [m]
 
 /// A row of rooms: interior y in [y0, y1], doors on the y0 side (door_low) or the y1 side.
@@ -34,7 +34,8 @@ struct Row {
 class OfficeBuilder {
  public:
   OfficeBuilder(uint32_t seed, double size, const OfficeOptions& options)
-      : rng_(seed),
+      : door_width_(options.door_width),
+        rng_(seed),
         half_(size / 2),
         world_(Eigen::Vector3d(-size / 2, -size / 2, -kSlab), Eigen::Vector3d(size / 2, size / 2, kHeight + kSlab),
                options.resolution) {
@@ -105,12 +106,12 @@ class OfficeBuilder {
     const double wall_y0 = door_low ? r.y0 - kThick : r.y1, wall_y1 = wall_y0 + kThick;
     const double inward = door_low ? 1 : -1;
     const double door_face = door_low ? r.y0 : r.y1;
-    const double dx = rng_.uniform(r.x0 + 0.3, std::max(r.x0 + 0.3, r.x1 - 0.3 - kDoorWidth));
-    fillCorners(world_, dx, wall_y0, 0, dx + kDoorWidth, wall_y1, kDoorHeight, 0);
+    const double dx = rng_.uniform(r.x0 + 0.3, std::max(r.x0 + 0.3, r.x1 - 0.3 - door_width_));
+    fillCorners(world_, dx, wall_y0, 0, dx + door_width_, wall_y1, kDoorHeight, 0);
     // The leaf swung open into the room on its hinge at dx.
-    fillCorners(world_, dx, door_face, 0, dx + 0.1, door_face + inward * kDoorWidth, kDoorHeight - 0.05, kDoor);
-    std::vector<Rect> used = {door_low ? Rect{dx - 0.3, r.y0, dx + kDoorWidth + 0.3, r.y0 + 1.3}
-                                       : Rect{dx - 0.3, r.y1 - 1.3, dx + kDoorWidth + 0.3, r.y1}};
+    fillCorners(world_, dx, door_face, 0, dx + 0.1, door_face + inward * kLeafWidth, kDoorHeight - 0.05, kDoor);
+    std::vector<Rect> used = {door_low ? Rect{dx - 0.3, r.y0, dx + door_width_ + 0.3, r.y0 + 1.3}
+                                       : Rect{dx - 0.3, r.y1 - 1.3, dx + door_width_ + 0.3, r.y1}};
     auto free = [&](const Rect& f, double clearance) {
       return f.x0 >= r.x0 && f.x1 <= r.x1 && f.y0 >= r.y0 && f.y1 <= r.y1 &&
              std::none_of(used.begin(), used.end(), [&](const Rect& u) { return f.overlaps(u, clearance); });
@@ -172,6 +173,7 @@ class OfficeBuilder {
     ++chairs_;
   }
 
+  double door_width_;
   SeededRandom rng_;
   double half_;
   VoxelWorld world_;
@@ -182,6 +184,8 @@ class OfficeBuilder {
 
 VoxelWorld makeOffice(uint32_t seed, double size_m, const OfficeOptions& options) {
   if (size_m < 12) throw std::invalid_argument("makeOffice: size_m must be at least 12 m");
+  if (!(options.door_width >= 0.5 && options.door_width <= 2.0))
+    throw std::invalid_argument("makeOffice: door_width must be in [0.5, 2.0] m");
   return OfficeBuilder(seed, size_m, options).build();
 }
 

@@ -128,6 +128,26 @@ TEST(Office, RoomsAreEnclosedExceptForTheirDoors) {
   EXPECT_GT(doors, 4);
 }
 
+/// The widest run of door openings along the corridor wall y = 1.3 (rays from the corridor).
+double widestDoor(const VoxelWorld& w) {
+  double widest = 0.0, run = 0.0;
+  for (double x = -5.5; x <= 5.5; x += 0.05) {
+    const bool open = std::abs(x) > 1.5 && w.castRay(Eigen::Vector3d(x, 0, 1.0), Eigen::Vector3d(0, 1, 0), 20).range > 1.5;
+    run = open ? run + 0.05 : 0.0;
+    widest = std::max(widest, run);
+  }
+  return widest;
+}
+
+TEST(Office, DoorWidthIsConfigurable) {
+  OfficeOptions wide;
+  wide.door_width = 1.6;
+  EXPECT_NEAR(widestDoor(makeOffice(3, 12)), 0.9, 0.11);
+  EXPECT_NEAR(widestDoor(makeOffice(3, 12, wide)), 1.6, 0.11);
+  wide.door_width = 0.2;
+  EXPECT_THROW(makeOffice(3, 12, wide), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace sim
 }  // namespace roam

@@ -41,6 +41,7 @@ std::vector<Eigen::Isometry3d> viewpointsAlong(const std::vector<Eigen::Vector2d
 ExplorationPlan planExploration(const SemanticOcTree& tree, const OccupancyGrid2D& grid, const Eigen::Vector2d& robot_xy,
                                 const SensorPattern& pattern, const ExplorationOptions& options) {
   ExplorationPlan plan;
+  if (!(options.min_goal_distance >= 0.0)) throw std::invalid_argument("min_goal_distance must not be negative");
   int sx, sy;
   if (!grid.cellOf(robot_xy.x(), robot_xy.y(), sx, sy)) return plan;
   const GridPathPlanner planner(grid, options.path);
@@ -51,6 +52,17 @@ ExplorationPlan planExploration(const SemanticOcTree& tree, const OccupancyGrid2
   TrajectoryInformation information(tree, pattern, information_options);
 
   for (Frontier& frontier : findFrontiers(grid, options.frontiers)) {
+    // The goal: the frontier cell nearest its centroid that the robot fits on. Frontier
+    // cells against a wall are free but too close to it to stand on.
+    const Eigen::Vector2i* goal = nullptr;
+    for (const Eigen::Vector2i& cell : frontier.cells)
+      if (planner.traversable(cell) &&
+          (!goal || (cellCentre(grid, cell) - frontier.centroid).squaredNorm() <
+                        (cellCentre(grid, *goal) - frontier.centroid).squaredNorm()))
+        goal = &cell;
+    if (!goal) continue;
+    frontier.goal = *goal;
+    if ((cellCentre(grid, frontier.goal) - robot_xy).norm() < options.min_goal_distance) continue;
     const std::vector<Eigen::Vector2i> cells = planner.plan(Eigen::Vector2i(sx, sy), frontier.goal);
     if (cells.empty()) continue;
     ExplorationCandidate c;

@@ -6,11 +6,17 @@
 #include <cmath>
 #include <limits>
 #include <queue>
+#include <stdexcept>
 
 namespace roam {
 
 GridPathPlanner::GridPathPlanner(const OccupancyGrid2D& grid, const GridPathOptions& options)
-    : grid_(grid), clear_(static_cast<size_t>(grid.width) * grid.height, 0) {
+    : grid_(grid),
+      clear_(static_cast<size_t>(grid.width) * grid.height, 0),
+      near_(clear_.size(), 0),
+      penalty_(clear_.size(), 0.0f) {
+  if (!(options.robot_radius >= 0.0) || !(options.clearance_margin >= 0.0) || !(options.clearance_weight >= 0.0))
+    throw std::invalid_argument("GridPathOptions: robot_radius, clearance_margin and clearance_weight must not be negative");
   if (grid.width == 0 || grid.height == 0) return;
   // Distance of every cell to the nearest occupied cell. Unknown cells are not
   // entered but not inflated either, so paths can reach the frontiers next to them.
@@ -22,10 +28,21 @@ GridPathPlanner::GridPathPlanner(const OccupancyGrid2D& grid, const GridPathOpti
   cv::distanceTransform(not_occupied, distance, cv::DIST_L2, cv::DIST_MASK_PRECISE);
   // distanceTransform measures to the nearest occupied cell centre, in cells.
   const float needed = static_cast<float>(options.robot_radius / grid.resolution);
+  const float margin = static_cast<float>(options.clearance_margin / grid.resolution);
   for (int y = 0; y < grid.height; ++y)
-    for (int x = 0; x < grid.width; ++x)
-      clear_[static_cast<size_t>(y) * grid.width + x] =
-          grid.at(x, y) == OccupancyGrid2D::kFree && distance.at<float>(y, x) > needed;
+    for (int x = 0; x < grid.width; ++x) {
+      const size_t i = static_cast<size_t>(y) * grid.width + x;
+      const float d = distance.at<float>(y, x);
+      near_[i] = d <= needed;
+      clear_[i] = grid.at(x, y) == OccupancyGrid2D::kFree && !near_[i];
+      if (margin > 0.0f && d < needed + margin)
+        penalty_[i] = static_cast<float>(options.clearance_weight) * std::min(1.0f, (needed + margin - d) / margin);
+    }
+}
+
+bool GridPathPlanner::nearObstacle(const Eigen::Vector2i& c) const {
+  return c.x() >= 0 && c.y() >= 0 && c.x() < grid_.width && c.y() < grid_.height &&
+         near_[static_cast<size_t>(c.y()) * grid_.width + c.x()];
 }
 
 bool GridPathPlanner::traversable(const Eigen::Vector2i& c) const {
@@ -67,7 +84,8 @@ std::vector<Eigen::Vector2i> GridPathPlanner::plan(const Eigen::Vector2i& start,
         if (!dx && !dy) continue;
         const Eigen::Vector2i n(c.x() + dx, c.y() + dy);
         if (!inside(n) || (!traversable(n) && index(n) != target)) continue;
-        const double step = (dx && dy) ? std::sqrt(2.0) : 1.0;
+        // Never below the step's length, so the octile heuristic stays admissible.
+        const double step = ((dx && dy) ? std::sqrt(2.0) : 1.0) * (1.0 + penalty_[index(n)]);
         if (cost[current] + step < cost[index(n)]) {
           cost[index(n)] = cost[current] + step;
           parent[index(n)] = static_cast<int64_t>(current);

@@ -1,7 +1,7 @@
 // Frontiers, A*, and Alg. 3's choice of the path with the highest score.
 #include <gtest/gtest.h>
 
-#include "semantic_octomap/morton.h"
+#include "corridor_map.h"
 #include "ssmi_planner/exploration_planner.h"
 
 namespace roam {
@@ -64,12 +64,73 @@ TEST(GridPathPlanner, ShortestPathsAroundInflatedObstacles) {
     const auto path = planner.plan({2, 10}, {30, 10});
     ASSERT_FALSE(path.empty());
     for (const auto& c : path) ASSERT_TRUE(planner.traversable(c) || c == path.front() || c == path.back());
+    for (const auto& c : path) EXPECT_FALSE(planner.nearObstacle(c));
+    EXPECT_TRUE(planner.nearObstacle({16, 5}));   // next to the wall
+    EXPECT_TRUE(planner.nearObstacle({15, 5}));   // in it
+    EXPECT_FALSE(planner.nearObstacle({18, 5}));  // 3 cells (0.6 m) away
+    EXPECT_FALSE(planner.nearObstacle({-1, 5}));
     EXPECT_GT(planner.length(path), 28 * 0.2);
     options.robot_radius = 0.5;  // 2.5 cells: the gap is too narrow now
     const GridPathPlanner fat(g, options);
     EXPECT_TRUE(fat.plan({2, 10}, {30, 10}).empty());
   }
   EXPECT_TRUE(GridPathPlanner(g, options).plan({2, 10}, {15, 5}).empty());  // goal in the wall
+}
+
+TEST(GridPathPlanner, KeepsClearOfObstaclesWhereItCan) {
+  // A 4 m wide hall (y = 1..20) along a wall at y = 0; start and goal 0.4 m from the wall.
+  OccupancyGrid2D g = grid(60, 22, OccupancyGrid2D::kFree);
+  setRect(g, 0, 0, 60, 1, OccupancyGrid2D::kOccupied);
+  GridPathOptions options;
+  options.robot_radius = 0.3;
+  options.clearance_margin = 0.6;
+  auto farthest = [&](const std::vector<Eigen::Vector2i>& path) {
+    int y = 0;
+    for (const auto& c : path) y = std::max(y, c.y());
+    return y;
+  };
+  options.clearance_weight = 0.0;
+  const GridPathPlanner shortest(g, options);
+  const auto straight = shortest.plan({2, 2}, {57, 2});
+  ASSERT_FALSE(straight.empty());
+  EXPECT_EQ(farthest(straight), 2);  // hugs the wall
+  options.clearance_weight = 2.0;
+  const GridPathPlanner careful(g, options);
+  const auto clear = careful.plan({2, 2}, {57, 2});
+  ASSERT_FALSE(clear.empty());
+  EXPECT_GE(farthest(clear), 4);  // moves out to the full clearance of 0.9 m (4.5 cells from the wall)
+  EXPECT_LT(careful.length(clear), shortest.length(straight) + 2.0);
+  options.clearance_weight = -1.0;
+  EXPECT_THROW(GridPathPlanner(g, options), std::invalid_argument);
+}
+
+TEST(ExplorationPlanner, GoalsAreFrontierCellsTheRobotFitsOn) {
+  // A free hall of 30 x 9 cells, walled on three sides, unknown beyond its top row: one
+  // frontier along y = 8. A pillar just below the frontier's middle makes its centre
+  // cells too close to an obstacle to stand on.
+  OccupancyGrid2D g = grid(32, 11, OccupancyGrid2D::kOccupied);
+  setRect(g, 1, 1, 31, 10, OccupancyGrid2D::kFree);
+  setRect(g, 0, 10, 32, 11, OccupancyGrid2D::kUnknown);
+  setRect(g, 14, 8, 18, 9, OccupancyGrid2D::kOccupied);
+  ExplorationOptions options;
+  options.objective = ExplorationObjective::kFrontier;
+  options.path.robot_radius = 0.3;
+  const std::vector<Frontier> frontiers = findFrontiers(g, options.frontiers);
+  ASSERT_EQ(frontiers.size(), 1u);
+  const GridPathPlanner planner(g, options.path);
+  ASSERT_FALSE(planner.traversable(frontiers[0].goal));  // the centroid's nearest cell is at the pillar
+  SemanticOcTree tree(test::Corridor::options());
+  const SensorPattern fan = SensorPattern::lidar(16, 2 * M_PI, 1, 0.0, 0.0, 4.0);
+  const ExplorationPlan plan = planExploration(tree, g, Eigen::Vector2d(1.1, 0.5), fan, options);
+  ASSERT_EQ(plan.candidates.size(), 1u);
+  const ExplorationCandidate& c = plan.candidates[0];
+  EXPECT_TRUE(planner.traversable(c.frontier.goal));
+  EXPECT_EQ(c.frontier.goal.y(), 9);
+  // The nearest cell that fits: just beside the pillar's inflation.
+  EXPECT_NEAR(std::abs(c.frontier.goal.x() + 0.5 - 16.0), 3.5, 1e-9);
+  int gx, gy;
+  ASSERT_TRUE(g.cellOf(c.path.back().x(), c.path.back().y(), gx, gy));
+  EXPECT_EQ(Eigen::Vector2i(gx, gy), c.frontier.goal);
 }
 
 TEST(ViewpointsAlong, EverySpacingAndTheEnd) {
@@ -82,47 +143,8 @@ TEST(ViewpointsAlong, EverySpacingAndTheEnd) {
   EXPECT_NEAR(poses.back().translation().z(), 0.5, 1e-12);
 }
 
-/// A corridor along x, explored free; beyond its west end one unknown cell and then a
-/// known wall, beyond its east end open unknown space. Both ends are frontiers at
-/// equal distance from the robot in the middle, but only the east one leads anywhere.
-/// Observed often, with clamps that allow near certainty, so that what is known
-/// carries (almost) no information.
-struct Corridor {
-  SemanticOcTree tree;
-  OccupancyGrid2D projected;
-  Corridor() : tree(options()) {
-    std::vector<VoxelObservation> obs;
-    for (int i = -20; i < 20; ++i)
-      for (int j = -3; j <= 3; ++j)
-        for (int k = 0; k < 5; ++k) {
-          const double x = 0.1 + 0.2 * i, y = 0.1 + 0.2 * j, z = 0.1 + 0.2 * k;
-          const bool wall = std::abs(j) == 3;
-          obs.push_back({mortonCode(tree.coordToKey(x, y, z)), wall ? uint16_t(2) : kFreeClassId, false, {}});
-        }
-    for (int j = -3; j <= 3; ++j)
-      for (int k = 0; k < 5; ++k)
-        obs.push_back({mortonCode(tree.coordToKey(-4.3, 0.1 + 0.2 * j, 0.1 + 0.2 * k)), uint16_t(2), false, {}});
-    for (int round = 0; round < 12; ++round) {
-      std::vector<VoxelObservation> again = obs;
-      tree.integrateObservations(again);
-    }
-    GridProjectionOptions projection;
-    projection.min_z = 0.0;
-    projection.max_z = 1.0;
-    projected = projectToGrid(tree, projection);
-  }
-  static SemanticOcTreeOptions options() {
-    SemanticOcTreeOptions o;
-    o.resolution = 0.2;
-    o.palette = ClassPalette({{1, "floor", {}}, {2, "wall", {}}});
-    o.sensor_model.clamp_min = logit(0.001);
-    o.sensor_model.clamp_max = logit(0.999);
-    return o;
-  }
-};
-
 TEST(ExplorationPlanner, ChoosesTheHighestScore) {
-  Corridor c;
+  test::Corridor c;
   ExplorationOptions options;
   options.path.robot_radius = 0.2;
   options.frontiers.min_cells = 3;

@@ -64,12 +64,47 @@ ClassPalette paletteFromParam(const ros::NodeHandle& nh, const std::string& name
   }
 }
 
+SemanticOcTreeOptions mapOptionsFromRos(const ros::NodeHandle& nh) {
+  SemanticOcTreeOptions map;
+  nh.param("resolution", map.resolution, map.resolution);
+  nh.param("num_stored_classes", map.num_stored_classes, map.num_stored_classes);
+  SemanticSensorModel& s = map.sensor_model;
+  nh.param("sensor_model/prob_hit", s.prob_hit, s.prob_hit);
+  nh.param("sensor_model/prob_miss", s.prob_miss, s.prob_miss);
+  nh.param("sensor_model/label_confidence", s.label_confidence, s.label_confidence);
+  nh.param("sensor_model/clamp_min", s.clamp_min, s.clamp_min);
+  nh.param("sensor_model/clamp_max", s.clamp_max, s.clamp_max);
+  nh.param("sensor_model/prior_occupancy", s.prior_occupancy, s.prior_occupancy);
+  map.palette = paletteFromParam(nh, "classes");
+  try {
+    map.validate();
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("map parameters: ") + e.what());
+  }
+  return map;
+}
+
+GridProjectionOptions projectionFromRos(const ros::NodeHandle& nh, const ClassPalette& palette) {
+  GridProjectionOptions projection;
+  std::vector<int> traversable;
+  nh.param("traversable_classes", traversable, traversable);
+  for (int id : traversable) {
+    if (!palette.contains(static_cast<uint16_t>(id)) || id < 1 || id > 65535)
+      bad("traversable_classes", "class " + std::to_string(id) + " is not in ~classes");
+    projection.traversable_classes.push_back(static_cast<uint16_t>(id));
+  }
+  nh.param("projection_min_z", projection.min_z, projection.min_z);
+  nh.param("projection_max_z", projection.max_z, projection.max_z);
+  if (!(projection.min_z < projection.max_z)) bad("projection_min_z", "must be below ~projection_max_z");
+  return projection;
+}
+
 MappingParams MappingParams::fromRos(const ros::NodeHandle& nh) {
   MappingParams p;
   nh.param("world_frame", p.world_frame, p.world_frame);
   nh.param("robot_id", p.robot_id, defaultRobotId());
-  nh.param("resolution", p.map.resolution, p.map.resolution);
-  nh.param("num_stored_classes", p.map.num_stored_classes, p.map.num_stored_classes);
+  p.map = mapOptionsFromRos(nh);
+  p.projection = projectionFromRos(nh, p.map.palette);
   std::string mode;
   nh.param("insertion_mode", mode, std::string("fast"));
   try {
@@ -78,31 +113,6 @@ MappingParams MappingParams::fromRos(const ros::NodeHandle& nh) {
     bad("insertion_mode", e.what());
   }
   nh.param("max_range", p.insertion.max_range, p.insertion.max_range);
-
-  SemanticSensorModel& s = p.map.sensor_model;
-  nh.param("sensor_model/prob_hit", s.prob_hit, s.prob_hit);
-  nh.param("sensor_model/prob_miss", s.prob_miss, s.prob_miss);
-  nh.param("sensor_model/label_confidence", s.label_confidence, s.label_confidence);
-  nh.param("sensor_model/clamp_min", s.clamp_min, s.clamp_min);
-  nh.param("sensor_model/clamp_max", s.clamp_max, s.clamp_max);
-  nh.param("sensor_model/prior_occupancy", s.prior_occupancy, s.prior_occupancy);
-  p.map.palette = paletteFromParam(nh, "classes");
-  try {
-    p.map.validate();
-  } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument(std::string("map parameters: ") + e.what());
-  }
-
-  std::vector<int> traversable;
-  nh.param("traversable_classes", traversable, traversable);
-  for (int id : traversable) {
-    if (!p.map.palette.contains(static_cast<uint16_t>(id)) || id < 1 || id > 65535)
-      bad("traversable_classes", "class " + std::to_string(id) + " is not in ~classes");
-    p.projection.traversable_classes.push_back(static_cast<uint16_t>(id));
-  }
-  nh.param("projection_min_z", p.projection.min_z, p.projection.min_z);
-  nh.param("projection_max_z", p.projection.max_z, p.projection.max_z);
-  if (!(p.projection.min_z < p.projection.max_z)) bad("projection_min_z", "must be below ~projection_max_z");
 
   std::string colour;
   nh.param("marker_colour", colour, std::string("class"));

@@ -1,6 +1,8 @@
 // roam/SemanticMapping: labelled clouds + tf -> semantic octree; publishes the map,
 // rviz markers, a 2-D traversability grid and statistics; serves reset / save /
 // load / clear_bbx / get_map. A thin adapter: the mapping is roam_semantic_octomap's.
+// The tree is offered in the process's SharedMapDirectory under the resolved name of
+// the map topic, so the planner nodelets of the same manager read it without copies.
 #include <nav_msgs/OccupancyGrid.h>
 #include <nodelet/nodelet.h>
 #include <pluginlib/class_list_macros.hpp>
@@ -27,6 +29,7 @@
 #include "semantic_octomap/map_codec.h"
 #include "semantic_octomap/map_statistics.h"
 #include "semantic_octomap/occupied_cells.h"
+#include "semantic_octomap/shared_semantic_map.h"
 #include "semantic_octomap/ros/cloud_conversion.h"
 #include "semantic_octomap/ros/mapping_params.h"
 #include "semantic_octomap/ros/reason_throttle.h"
@@ -34,6 +37,11 @@
 namespace roam {
 
 class SemanticMappingNodelet : public nodelet::Nodelet {
+ public:
+  ~SemanticMappingNodelet() override {
+    if (map_) SharedMapDirectory::instance().withdraw(map_name_, map_.get());
+  }
+
  private:
   /// A cloud waiting for its transform (what tf2_ros::MessageFilter does, plus a
   /// timeout: a cloud whose transform has not come within ~tf_timeout is dropped
@@ -53,7 +61,7 @@ class SemanticMappingNodelet : public nodelet::Nodelet {
       NODELET_FATAL("%s", e.what());
       throw;
     }
-    tree_ = std::make_unique<SemanticOcTree>(params_.map);
+    map_ = std::make_shared<SharedSemanticMap>(std::make_unique<SemanticOcTree>(params_.map));
     integrator_ = std::make_unique<LabelledCloudIntegrator>(params_.insertion);
     tf_listener_ = std::make_unique<tf2_ros::TransformListener>(tf_buffer_, nh);
 
@@ -64,6 +72,8 @@ class SemanticMappingNodelet : public nodelet::Nodelet {
       republish_ = true;
     };
     map_pub_ = nh.advertise<roam::SemanticOctomap>("semantic_octomap", 1, on_connect, {}, {}, true);
+    map_name_ = map_pub_.getTopic();
+    SharedMapDirectory::instance().offer(map_name_, map_);
     markers_pub_ = nh.advertise<visualization_msgs::MarkerArray>("occupied_cells_vis_array", 1, on_connect, {}, {}, true);
     grid_pub_ = nh.advertise<nav_msgs::OccupancyGrid>("projected_map", 1, on_connect, {}, {}, true);
     stats_pub_ = nh.advertise<roam::MapStats>("map_stats", 1, true);
@@ -137,9 +147,11 @@ class SemanticMappingNodelet : public nodelet::Nodelet {
     }
     const Eigen::Vector3d origin = sensor_to_world.translation();
     const ros::WallTime start = ros::WallTime::now();
-    const InsertionReport report = integrator_->integrate(
-        *tree_, pending.cloud, octomap::point3d(static_cast<float>(origin.x()), static_cast<float>(origin.y()),
-                                                static_cast<float>(origin.z())));
+    const InsertionReport report = map_->write([&](SemanticOcTree& tree) {
+      return integrator_->integrate(tree, pending.cloud,
+                                    octomap::point3d(static_cast<float>(origin.x()), static_cast<float>(origin.y()),
+                                                     static_cast<float>(origin.z())));
+    });
     const double insert_ms = (ros::WallTime::now() - start).toSec() * 1e3;
     if (!report.sensor_origin_valid) {
       drop("origin", "cloud dropped: sensor origin (%.1f, %.1f, %.1f) is outside the map", origin.x(), origin.y(), origin.z());
@@ -185,35 +197,37 @@ class SemanticMappingNodelet : public nodelet::Nodelet {
     published_once_ = true;
     republish_ = false;
     const ros::Time now = ros::Time::now();
-    if (map_pub_.getNumSubscribers() > 0) map_pub_.publish(mapMessage(now));
-    if (markers_pub_.getNumSubscribers() > 0) markers_pub_.publish(markers(now));
-    if (grid_pub_.getNumSubscribers() > 0) grid_pub_.publish(grid(now));
-    stats_pub_.publish(statistics(now));
+    map_->read([&](const SemanticOcTree& tree) {
+      if (map_pub_.getNumSubscribers() > 0) map_pub_.publish(mapMessage(tree, now));
+      if (markers_pub_.getNumSubscribers() > 0) markers_pub_.publish(markers(tree, now));
+      if (grid_pub_.getNumSubscribers() > 0) grid_pub_.publish(grid(tree, now));
+      stats_pub_.publish(statistics(tree, now));
+    });
   }
 
-  roam::SemanticOctomap mapMessage(const ros::Time& stamp) const {
+  roam::SemanticOctomap mapMessage(const SemanticOcTree& tree, const ros::Time& stamp) const {
     roam::SemanticOctomap msg;
     msg.header.stamp = stamp;
     msg.header.frame_id = params_.world_frame;
     msg.robot_id = params_.robot_id;
     msg.map_version = stats_.map_version;
-    msg.resolution = tree_->getResolution();
-    msg.num_stored_classes = static_cast<uint8_t>(tree_->model().num_stored_classes);
+    msg.resolution = tree.getResolution();
+    msg.num_stored_classes = static_cast<uint8_t>(tree.model().num_stored_classes);
     msg.codec = MapCodec::kName;
     msg.is_delta = false;
     MapEncodeOptions options;
     options.compress = params_.compress_map;
-    msg.data = MapCodec::encode(*tree_, options);
+    msg.data = MapCodec::encode(tree, options);
     msg.uncompressed_size = MapCodec::declaredBodySize(msg.data);
     return msg;
   }
 
-  visualization_msgs::MarkerArray markers(const ros::Time& stamp) const {
-    const auto cells = occupiedCellsByDepth(*tree_);
+  visualization_msgs::MarkerArray markers(const SemanticOcTree& tree, const ros::Time& stamp) const {
+    const auto cells = occupiedCellsByDepth(tree);
     double min_z = 0.0, max_z = 1.0, x, y;
-    if (tree_->size() > 0) {
-      tree_->getMetricMin(x, y, min_z);
-      tree_->getMetricMax(x, y, max_z);
+    if (tree.size() > 0) {
+      tree.getMetricMin(x, y, min_z);
+      tree.getMetricMax(x, y, max_z);
     }
     visualization_msgs::MarkerArray array;
     for (size_t depth = 0; depth < cells.size(); ++depth) {
@@ -225,7 +239,7 @@ class SemanticMappingNodelet : public nodelet::Nodelet {
       m.type = visualization_msgs::Marker::CUBE_LIST;
       m.action = cells[depth].empty() ? visualization_msgs::Marker::DELETE : visualization_msgs::Marker::ADD;
       m.pose.orientation.w = 1.0;
-      m.scale.x = m.scale.y = m.scale.z = tree_->getNodeSize(static_cast<unsigned>(depth));
+      m.scale.x = m.scale.y = m.scale.z = tree.getNodeSize(static_cast<unsigned>(depth));
       m.color.a = 1.0f;
       for (const OccupiedCell& c : cells[depth]) {
         geometry_msgs::Point p;
@@ -233,7 +247,7 @@ class SemanticMappingNodelet : public nodelet::Nodelet {
         p.y = c.centre.y();
         p.z = c.centre.z();
         m.points.push_back(p);
-        const Rgb rgb = params_.colour_by_height ? heightColour(p.z, min_z, max_z) : tree_->palette().colourOf(c.class_id);
+        const Rgb rgb = params_.colour_by_height ? heightColour(p.z, min_z, max_z) : tree.palette().colourOf(c.class_id);
         std_msgs::ColorRGBA colour;
         colour.r = rgb.r / 255.0f;
         colour.g = rgb.g / 255.0f;
@@ -246,8 +260,8 @@ class SemanticMappingNodelet : public nodelet::Nodelet {
     return array;
   }
 
-  nav_msgs::OccupancyGrid grid(const ros::Time& stamp) const {
-    const OccupancyGrid2D g = projectToGrid(*tree_, params_.projection);
+  nav_msgs::OccupancyGrid grid(const SemanticOcTree& tree, const ros::Time& stamp) const {
+    const OccupancyGrid2D g = projectToGrid(tree, params_.projection);
     nav_msgs::OccupancyGrid msg;
     msg.header.stamp = stamp;
     msg.header.frame_id = params_.world_frame;
@@ -262,8 +276,8 @@ class SemanticMappingNodelet : public nodelet::Nodelet {
     return msg;
   }
 
-  roam::MapStats statistics(const ros::Time& stamp) {
-    const MapStatistics s = computeStatistics(*tree_);
+  roam::MapStats statistics(const SemanticOcTree& tree, const ros::Time& stamp) const {
+    const MapStatistics s = computeStatistics(tree);
     roam::MapStats msg = stats_;
     if (msg.header.stamp.isZero()) msg.header.stamp = stamp;
     msg.header.frame_id = params_.world_frame;
@@ -283,7 +297,7 @@ class SemanticMappingNodelet : public nodelet::Nodelet {
 
   bool onReset(std_srvs::Empty::Request&, std_srvs::Empty::Response&) {
     std::lock_guard<std::mutex> lock(mutex_);
-    tree_->clear();
+    map_->write([](SemanticOcTree& tree) { tree.clear(); });
     mapChanged();
     NODELET_INFO("map reset");
     return true;
@@ -293,9 +307,14 @@ class SemanticMappingNodelet : public nodelet::Nodelet {
     std::lock_guard<std::mutex> lock(mutex_);
     // Written under a temporary name and renamed: a crash never leaves half a map.
     const std::string temporary = req.path + ".tmp";
+    size_t leaves = 0;
     {
       std::ofstream file(temporary, std::ios::binary | std::ios::trunc);
-      if (!file || !tree_->write(file) || !file.flush()) {
+      const bool written = map_->read([&](const SemanticOcTree& tree) {
+        leaves = tree.getNumLeafNodes();
+        return file && tree.write(file) && file.flush();
+      });
+      if (!written) {
         res.success = false;
         res.message = "cannot write '" + temporary + "'";
         std::remove(temporary.c_str());
@@ -311,7 +330,7 @@ class SemanticMappingNodelet : public nodelet::Nodelet {
       return true;
     }
     res.success = true;
-    res.message = "saved " + std::to_string(tree_->getNumLeafNodes()) + " leaves to '" + req.path + "'";
+    res.message = "saved " + std::to_string(leaves) + " leaves to '" + req.path + "'";
     NODELET_INFO("save_map: %s", res.message.c_str());
     return true;
   }
@@ -335,11 +354,14 @@ class SemanticMappingNodelet : public nodelet::Nodelet {
     std::lock_guard<std::mutex> lock(mutex_);
     // The node's sensor model stays in force for what is inserted from now on.
     std::vector<uint8_t> bytes = MapCodec::encode(*loaded, MapEncodeOptions{false, 0, false});
-    tree_->clear();
-    MapCodec::apply(MapCodec::decode(bytes), *tree_);
+    const size_t leaves = map_->write([&](SemanticOcTree& tree) {
+      tree.clear();
+      MapCodec::apply(MapCodec::decode(bytes), tree);
+      return tree.getNumLeafNodes();
+    });
     mapChanged();
     res.success = true;
-    res.message = "loaded " + std::to_string(tree_->getNumLeafNodes()) + " leaves from '" + req.path + "'";
+    res.message = "loaded " + std::to_string(leaves) + " leaves from '" + req.path + "'";
     NODELET_INFO("load_map: %s", res.message.c_str());
     return true;
   }
@@ -353,7 +375,7 @@ class SemanticMappingNodelet : public nodelet::Nodelet {
         return true;
       }
     std::lock_guard<std::mutex> lock(mutex_);
-    const size_t cleared = tree_->clearToFree(min, max);
+    const size_t cleared = map_->write([&](SemanticOcTree& tree) { return tree.clearToFree(min, max); });
     mapChanged();
     res.success = true;
     res.message = "set " + std::to_string(cleared) + " nodes free";
@@ -362,13 +384,14 @@ class SemanticMappingNodelet : public nodelet::Nodelet {
 
   bool onGetMap(roam::GetSemanticOctomap::Request&, roam::GetSemanticOctomap::Response& res) {
     std::lock_guard<std::mutex> lock(mutex_);
-    res.map = mapMessage(ros::Time::now());
+    res.map = map_->read([this](const SemanticOcTree& tree) { return mapMessage(tree, ros::Time::now()); });
     return true;
   }
 
   MappingParams params_;
-  std::mutex mutex_;  ///< the tree, the pending clouds and the statistics
-  std::unique_ptr<SemanticOcTree> tree_;
+  std::mutex mutex_;  ///< the pending clouds and the statistics; taken before map_'s lock
+  std::shared_ptr<SharedSemanticMap> map_;
+  std::string map_name_;  ///< under which map_ is in the SharedMapDirectory
   std::unique_ptr<LabelledCloudIntegrator> integrator_;
   tf2_ros::Buffer tf_buffer_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;

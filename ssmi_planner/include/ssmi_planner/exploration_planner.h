@@ -24,6 +24,9 @@ struct ExplorationOptions {
   GridPathOptions path;
   double pose_spacing = 1.0;   ///< [m] viewpoints along a path at which the sensor observes
   double terminal_cost = 1.0;  ///< [m] q(X) of (4.2), added to the path length
+  /// [m] frontiers whose goal cell is nearer to the robot are not candidates (the unseen
+  /// ground right around a robot whose camera looks ahead is no place to go).
+  double min_goal_distance = 0.0;
   /// The sensor on the base (base frame: x forward, z up, at z = 0 of the world).
   Eigen::Isometry3d base_T_sensor = Eigen::Isometry3d(Eigen::Translation3d(0.0, 0.0, 0.5));
   double shared_near_range = 1.0;  ///< see TrajectoryInformationOptions

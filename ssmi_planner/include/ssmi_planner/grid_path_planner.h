@@ -11,6 +11,12 @@ namespace roam {
 
 struct GridPathOptions {
   double robot_radius = 0.5;  ///< [m] obstacles are inflated by it
+  /// Paths keep away from obstacles where they can: a step into a cell closer than
+  /// robot_radius + clearance_margin to an occupied cell costs up to (1 + clearance_weight)
+  /// times its length, rising linearly as the clearance shrinks to robot_radius. A path
+  /// that hugs the inflation boundary is blocked by the first noisy voxel next to it.
+  double clearance_margin = 0.4;  ///< [m]
+  double clearance_weight = 2.0;  ///< 0: shortest paths
 };
 
 /// 8-connected A* on the projected map (Alg. 3 PLANPATH): the robot drives through
@@ -25,12 +31,17 @@ class GridPathPlanner {
   /// must still be able to leave); the goal must be a free cell.
   std::vector<Eigen::Vector2i> plan(const Eigen::Vector2i& start, const Eigen::Vector2i& goal) const;
   bool traversable(const Eigen::Vector2i& cell) const;
-  /// Path length [m] along cell centres.
+  /// Whether the robot standing at `cell` would touch an occupied cell (within its
+  /// radius of one); false outside the grid.
+  bool nearObstacle(const Eigen::Vector2i& cell) const;
+  /// Path length [m] along cell centres (the geometric length, without clearance costs).
   double length(const std::vector<Eigen::Vector2i>& path) const;
 
  private:
   const OccupancyGrid2D& grid_;
   std::vector<uint8_t> clear_;  ///< per cell: free with enough clearance
+  std::vector<uint8_t> near_;   ///< per cell: within the robot radius of an occupied cell
+  std::vector<float> penalty_;  ///< per cell: the clearance cost factor - 1 (GridPathOptions)
 };
 
 }  // namespace roam

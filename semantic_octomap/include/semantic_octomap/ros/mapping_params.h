@@ -35,6 +35,15 @@ struct MappingParams {
   static MappingParams fromRos(const ros::NodeHandle& private_nh);
 };
 
+/// The map's own parameters: ~resolution, ~num_stored_classes, ~sensor_model/*,
+/// ~classes. Shared by the mapper and by every node that rebuilds its map from messages.
+/// Throws std::invalid_argument naming the parameter.
+SemanticOcTreeOptions mapOptionsFromRos(const ros::NodeHandle& private_nh);
+
+/// ~traversable_classes (ids of `palette`), ~projection_min_z, ~projection_max_z: how the
+/// map projects to the 2-D grid (the mapper's projected_map and the planners' grid).
+GridProjectionOptions projectionFromRos(const ros::NodeHandle& private_nh, const ClassPalette& palette);
+
 /// ~classes: a list of {id: int, name: string, colour: [r, g, b]}.
 ClassPalette paletteFromParam(const ros::NodeHandle& private_nh, const std::string& name);
 

@@ -1,0 +1,66 @@
+#ifndef SSMI_PLANNER_PURE_PURSUIT_H
+#define SSMI_PLANNER_PURE_PURSUIT_H
+
+#include <cstddef>
+#include <vector>
+
+#include "ssmi_planner/planar_pose.h"
+
+namespace roam {
+
+struct PurePursuitOptions {
+  double lookahead = 0.6;              ///< [m] distance to the point steered at
+  double max_linear_speed = 0.5;       ///< [m/s]
+  double max_angular_speed = 1.0;      ///< [rad/s]
+  double rotate_in_place_angle = 0.8;  ///< [rad] farther off the heading, turn on the spot first
+  double angular_gain = 2.0;           ///< [1/s] turning on the spot: w = gain * heading error
+  double slow_down_distance = 0.8;     ///< [m] the speed ramps down linearly within this of the goal
+  double min_linear_speed = 0.1;       ///< [m/s] floor of that ramp, so the goal is reached
+  double goal_tolerance = 0.25;        ///< [m]
+  double yaw_tolerance = 0.1;          ///< [rad] turning on the spot
+  /// Throws std::invalid_argument naming the bad field.
+  void validate() const;
+};
+
+/// What to drive now.
+struct PurePursuitCommand {
+  double linear = 0.0;   ///< [m/s]
+  double angular = 0.0;  ///< [rad/s]
+  bool reached = false;  ///< the path is done; the command is zero
+  double remaining = 0.0;  ///< [m] along the path from the robot's progress point to its end
+};
+
+/// Pure-pursuit path tracking for a differential drive (Coulter 1992): steer along the
+/// circular arc through the path point one lookahead ahead, w = 2 v sin(alpha) / L,
+/// turning on the spot first when that point lies far off the heading.
+///
+/// A path whose poses all share one position (within the goal tolerance of the first)
+/// is a turn on the spot through their headings in order (a look-around); for any
+/// other path only the positions matter.
+class PurePursuit {
+ public:
+  explicit PurePursuit(const PurePursuitOptions& options = PurePursuitOptions());
+
+  /// Replaces the path (empty: nothing to follow, step() reports reached).
+  void setPath(std::vector<PlanarPose> path);
+  const std::vector<PlanarPose>& path() const { return path_; }
+  /// Index of the path pose the robot has progressed to (never decreases).
+  std::size_t progress() const { return progress_; }
+  bool turningOnTheSpot() const { return turn_on_spot_; }
+
+  /// The command for the robot at `robot`.
+  PurePursuitCommand step(const PlanarPose& robot);
+
+ private:
+  PurePursuitCommand turnStep(const PlanarPose& robot);
+  double remainingFrom(std::size_t index, const PlanarPose& robot) const;
+
+  PurePursuitOptions options_;
+  std::vector<PlanarPose> path_;
+  std::size_t progress_ = 0;
+  bool turn_on_spot_ = false;
+};
+
+}  // namespace roam
+
+#endif

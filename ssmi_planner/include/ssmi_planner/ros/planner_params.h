@@ -1,0 +1,32 @@
+#ifndef SSMI_PLANNER_ROS_PLANNER_PARAMS_H
+#define SSMI_PLANNER_ROS_PLANNER_PARAMS_H
+
+#include <ros/node_handle.h>
+
+#include "ssmi_planner/exploration_supervisor.h"
+#include "ssmi_planner/pure_pursuit.h"
+#include "ssmi_planner/sensor_pattern.h"
+
+namespace roam {
+
+// Readers of the planner nodelets' private parameters; each throws
+// std::invalid_argument naming the parameter when one is malformed or out of range.
+
+/// ~objective ("ssmi" | "fsmi" | "frontier"), ~frontier_min_cells, ~robot_radius,
+/// ~pose_spacing, ~terminal_cost, ~min_goal_distance, ~shared_near_range,
+/// ~footprint_radius (default: ~robot_radius), ~look_around_spacing, ~look_around_steps.
+ExplorationSupervisorOptions supervisorOptionsFromRos(const ros::NodeHandle& private_nh);
+
+/// The rays a candidate viewpoint observes (in the camera's optical frame):
+/// ~sensor_type "pinhole" (~camera_width, ~camera_height, ~camera_fov [rad, horizontal],
+/// ~pattern_columns, ~pattern_rows) or "lidar" (~lidar_beams, ~lidar_fov, ~lidar_rings,
+/// ~lidar_min_elevation, ~lidar_max_elevation), both with ~sensor_max_range.
+SensorPattern sensorPatternFromRos(const ros::NodeHandle& private_nh);
+
+/// ~lookahead, ~max_linear_speed, ~max_angular_speed, ~rotate_in_place_angle,
+/// ~angular_gain, ~slow_down_distance, ~min_linear_speed, ~goal_tolerance, ~yaw_tolerance.
+PurePursuitOptions purePursuitOptionsFromRos(const ros::NodeHandle& private_nh);
+
+}  // namespace roam
+
+#endif

@@ -1,0 +1,252 @@
+// roam/PathFollower: drives a differential-drive base along planned_path with pure
+// pursuit (cmd_vel), checks the path against every new projected_map, re-plans around
+// newly mapped obstacles with A*, stops when nothing is reachable or the pose is lost,
+// and reports progress on follower_status. A thin adapter around roam_ssmi_planner's
+// PurePursuit, GridPathPlanner and RobotTrail.
+#include <geometry_msgs/Twist.h>
+#include <nav_msgs/OccupancyGrid.h>
+#include <nav_msgs/Path.h>
+#include <nodelet/nodelet.h>
+#include <pluginlib/class_list_macros.hpp>
+#include <roam/FollowerStatus.h>
+#include <ros/ros.h>
+#include <tf2_eigen/tf2_eigen.h>
+#include <tf2_ros/buffer.h>
+#include <tf2_ros/transform_listener.h>
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "semantic_octomap/ros/reason_throttle.h"
+#include "ssmi_planner/grid_path_planner.h"
+#include "ssmi_planner/pure_pursuit.h"
+#include "ssmi_planner/robot_trail.h"
+#include "ssmi_planner/ros/planner_conversions.h"
+#include "ssmi_planner/ros/planner_params.h"
+
+namespace roam {
+
+/// Re-joining a blocked path tries at most this many of its poses (A* each).
+constexpr size_t kMaxRejoinTries = 12;
+
+class PathFollowerNodelet : public nodelet::Nodelet {
+ private:
+  void onInit() override {
+    ros::NodeHandle& nh = getNodeHandle();
+    ros::NodeHandle& pnh = getPrivateNodeHandle();
+    try {
+      readParams(pnh);
+    } catch (const std::invalid_argument& e) {
+      NODELET_FATAL("%s", e.what());
+      throw;
+    }
+    tf_listener_ = std::make_unique<tf2_ros::TransformListener>(tf_buffer_, nh);
+    cmd_pub_ = nh.advertise<geometry_msgs::Twist>("cmd_vel", 1);
+    status_pub_ = nh.advertise<roam::FollowerStatus>("follower_status", 5);
+    path_sub_ = nh.subscribe("planned_path", 1, &PathFollowerNodelet::onPath, this);
+    grid_sub_ = nh.subscribe("projected_map", 1, &PathFollowerNodelet::onGrid, this);
+    timer_ = nh.createWallTimer(ros::WallDuration(1.0 / rate_), &PathFollowerNodelet::onControl, this);
+    NODELET_INFO("path follower in '%s': lookahead %.2f m, up to %.2f m/s and %.2f rad/s, robot radius %.2f m",
+                 world_frame_.c_str(), pursuit_options_.lookahead, pursuit_options_.max_linear_speed,
+                 pursuit_options_.max_angular_speed, grid_options_.robot_radius);
+  }
+
+  void readParams(ros::NodeHandle& pnh) {
+    std::string ns = getNodeHandle().getNamespace();
+    while (!ns.empty() && ns.front() == '/') ns.erase(ns.begin());
+    pnh.param("world_frame", world_frame_, std::string("world"));
+    pnh.param("base_frame", base_frame_, ns + "/base_link");
+    pnh.param("rate", rate_, rate_);
+    if (!(rate_ > 0.0)) throw std::invalid_argument("parameter ~rate: must be positive");
+    pnh.param("pose_timeout", pose_timeout_, pose_timeout_);
+    if (!(pose_timeout_ > 0.0)) throw std::invalid_argument("parameter ~pose_timeout: must be positive");
+    pnh.param("robot_radius", grid_options_.robot_radius, grid_options_.robot_radius);
+    if (!(grid_options_.robot_radius >= 0.0)) throw std::invalid_argument("parameter ~robot_radius: must not be negative");
+    double footprint = grid_options_.robot_radius;
+    pnh.param("footprint_radius", footprint, footprint);
+    trail_ = RobotTrail(footprint);
+    pnh.param("check_distance", check_distance_, check_distance_);
+    pursuit_options_ = purePursuitOptionsFromRos(pnh);
+    pursuit_ = PurePursuit(pursuit_options_);
+  }
+
+  // --- inputs ------------------------------------------------------------------------
+
+  void onPath(const nav_msgs::PathConstPtr& msg) {
+    if (!msg->poses.empty() && msg->header.frame_id != world_frame_) {
+      if (log_throttle_.shouldLog("path frame"))
+        NODELET_ERROR("planned_path dropped: it is in frame '%s', the follower drives in '%s'",
+                      msg->header.frame_id.c_str(), world_frame_.c_str());
+      return;
+    }
+    std::vector<PlanarPose> poses;
+    try {
+      poses = fromPathMsg(*msg);
+    } catch (const std::invalid_argument& e) {
+      if (log_throttle_.shouldLog("path")) NODELET_ERROR("planned_path dropped: %s", e.what());
+      return;
+    }
+    path_stamp_ = msg->header.stamp;
+    replans_ = 0;
+    pursuit_.setPath(std::move(poses));
+    state_ = pursuit_.path().empty() ? roam::FollowerStatus::IDLE : roam::FollowerStatus::FOLLOWING;
+    if (state_ == roam::FollowerStatus::IDLE) stop();
+  }
+
+  void onGrid(const nav_msgs::OccupancyGridConstPtr& msg) {
+    if (msg->header.frame_id != world_frame_) {
+      if (log_throttle_.shouldLog("grid frame"))
+        NODELET_ERROR("projected_map dropped: frame '%s', expected '%s'", msg->header.frame_id.c_str(),
+                      world_frame_.c_str());
+      return;
+    }
+    try {
+      grid_ = gridFromMsg(*msg);
+    } catch (const std::invalid_argument& e) {
+      if (log_throttle_.shouldLog("grid")) NODELET_ERROR("projected_map dropped: %s", e.what());
+      return;
+    }
+    if (state_ == roam::FollowerStatus::FOLLOWING && !pursuit_.turningOnTheSpot() && pose_) avoidNewObstacles(*pose_);
+  }
+
+  // --- control -----------------------------------------------------------------------
+
+  std::optional<PlanarPose> lookUpPose() {
+    try {
+      const geometry_msgs::TransformStamped t = tf_buffer_.lookupTransform(world_frame_, base_frame_, ros::Time(0));
+      if ((ros::Time::now() - t.header.stamp).toSec() > pose_timeout_) {
+        if (log_throttle_.shouldLog("stale pose"))
+          NODELET_WARN("the pose of '%s' is %.2f s old (> ~pose_timeout %.2f s): standing still", base_frame_.c_str(),
+                       (ros::Time::now() - t.header.stamp).toSec(), pose_timeout_);
+        return std::nullopt;
+      }
+      const Eigen::Isometry3d world_T_base = tf2::transformToEigen(t);
+      const Eigen::Vector3d x_axis = world_T_base.linear().col(0);
+      return PlanarPose{world_T_base.translation().x(), world_T_base.translation().y(),
+                        std::atan2(x_axis.y(), x_axis.x())};
+    } catch (const tf2::TransformException& e) {
+      if (log_throttle_.shouldLog("pose"))
+        NODELET_WARN("no pose of '%s' in '%s': %s; standing still", base_frame_.c_str(), world_frame_.c_str(), e.what());
+      return std::nullopt;
+    }
+  }
+
+  void onControl(const ros::WallTimerEvent&) {
+    const std::optional<PlanarPose> pose = lookUpPose();
+    if (pose) {
+      if (pose_) travelled_ += std::hypot(pose->x - pose_->x, pose->y - pose_->y);
+      trail_.add(pose->position());
+    }
+    pose_ = pose;
+    double remaining = 0.0;
+    if (state_ == roam::FollowerStatus::FOLLOWING) {
+      if (!pose) {
+        stop();
+      } else {
+        const PurePursuitCommand command = pursuit_.step(*pose);
+        remaining = command.remaining;
+        if (command.reached) {
+          state_ = roam::FollowerStatus::REACHED;
+          stop();
+          NODELET_DEBUG("goal reached");
+        } else {
+          geometry_msgs::Twist twist;
+          twist.linear.x = command.linear;
+          twist.angular.z = command.angular;
+          cmd_pub_.publish(twist);
+        }
+      }
+    }
+    roam::FollowerStatus status;
+    status.header.stamp = ros::Time::now();
+    status.header.frame_id = world_frame_;
+    status.state = state_;
+    status.path_stamp = path_stamp_;
+    status.remaining_m = remaining;
+    status.travelled_m = travelled_;
+    status.replans = replans_;
+    status_pub_.publish(status);
+  }
+
+  /// Checks the path ahead against the newest grid; re-plans to the path's end around
+  /// what blocks it, or stops and reports BLOCKED when no way is left.
+  void avoidNewObstacles(const PlanarPose& robot) {
+    const OccupancyGrid2D grid = trail_.applyTo(grid_);
+    const GridPathPlanner planner(grid, grid_options_);
+    const std::vector<PlanarPose>& path = pursuit_.path();
+    double ahead = 0.0;
+    bool blocked = false;
+    for (size_t i = pursuit_.progress(); i < path.size() && ahead <= check_distance_ && !blocked; ++i) {
+      if (i > pursuit_.progress()) ahead += std::hypot(path[i].x - path[i - 1].x, path[i].y - path[i - 1].y);
+      // The robot's own surroundings do not count: a base that brushed a wall must leave.
+      if (std::hypot(path[i].x - robot.x, path[i].y - robot.y) <= grid_options_.robot_radius) continue;
+      int cx, cy;
+      blocked = grid.cellOf(path[i].x, path[i].y, cx, cy) && planner.nearObstacle({cx, cy});
+    }
+    if (!blocked) return;
+    // Around the obstacle to the farthest pose of the path the robot can still reach
+    // (the goal itself may have become unreachable while the rest of the way is fine).
+    int sx, sy;
+    std::vector<Eigen::Vector2i> cells;
+    size_t rejoin = 0;
+    if (grid.cellOf(robot.x, robot.y, sx, sy)) {
+      const size_t ahead_poses = path.size() - pursuit_.progress();
+      const size_t stride = std::max<size_t>(1, ahead_poses / kMaxRejoinTries);
+      for (size_t k = 0; k * stride < ahead_poses && cells.empty(); ++k) {
+        rejoin = path.size() - 1 - k * stride;
+        int gx, gy;
+        if (grid.cellOf(path[rejoin].x, path[rejoin].y, gx, gy) && planner.traversable({gx, gy}))
+          cells = planner.plan({sx, sy}, {gx, gy});
+      }
+    }
+    if (cells.empty()) {
+      state_ = roam::FollowerStatus::BLOCKED;
+      stop();
+      NODELET_WARN("the path is blocked by a newly mapped obstacle and no way around it exists: stopped");
+      return;
+    }
+    std::vector<PlanarPose> detour;
+    detour.push_back(robot);
+    for (size_t i = 1; i < cells.size(); ++i) {
+      const Eigen::Vector2d c = cellCentre(grid, cells[i]), previous = cellCentre(grid, cells[i - 1]);
+      detour.push_back({c.x(), c.y(), std::atan2(c.y() - previous.y(), c.x() - previous.x())});
+    }
+    detour.insert(detour.end(), path.begin() + static_cast<std::ptrdiff_t>(rejoin) + 1, path.end());
+    pursuit_.setPath(std::move(detour));
+    ++replans_;
+    NODELET_INFO("re-planned around a newly mapped obstacle (%u on this path)", replans_);
+  }
+
+  void stop() { cmd_pub_.publish(geometry_msgs::Twist()); }
+
+  // parameters
+  std::string world_frame_, base_frame_;
+  double rate_ = 20.0, pose_timeout_ = 0.5, check_distance_ = 3.0;
+  GridPathOptions grid_options_;
+  PurePursuitOptions pursuit_options_;
+
+  // state (all callbacks run on the nodelet's single-threaded queue)
+  PurePursuit pursuit_;
+  RobotTrail trail_{0.5};
+  OccupancyGrid2D grid_;
+  uint8_t state_ = roam::FollowerStatus::IDLE;
+  ros::Time path_stamp_;
+  uint32_t replans_ = 0;
+  double travelled_ = 0.0;
+  std::optional<PlanarPose> pose_;
+  ReasonThrottle log_throttle_{5.0};
+
+  // ROS
+  tf2_ros::Buffer tf_buffer_;
+  std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
+  ros::Publisher cmd_pub_, status_pub_;
+  ros::Subscriber path_sub_, grid_sub_;
+  ros::WallTimer timer_;
+};
+
+}  // namespace roam
+
+PLUGINLIB_EXPORT_CLASS(roam::PathFollowerNodelet, nodelet::Nodelet)
