@@ -10,4 +10,7 @@
   <class name="roam/SimRobot" type="roam::SimRobotNodelet" base_class_type="nodelet::Nodelet">
     <description>One simulated robot: a labelled voxel world, a differential drive driven by cmd_vel, odom, tf, ground truth and an RGB-D-semantic camera (depth, labels, RGB with AprilTag, camera_info).</description>
   </class>
+  <class name="roam/GroundTruthMetrics" type="roam::GroundTruthMetricsNodelet" base_class_type="nodelet::Nodelet">
+    <description>The robots' semantic maps scored against the simulated world: coverage, per-class precision / recall, normalised entropy; published per robot and written to CSV.</description>
+  </class>
 </library>

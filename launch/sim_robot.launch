@@ -16,6 +16,9 @@
   <arg name="odom_offset_x" default="0.0" doc="world -> robot_id/odom transform (to test frame alignment)"/>
   <arg name="odom_offset_y" default="0.0"/>
   <arg name="odom_offset_yaw" default="0.0"/>
+  <arg name="camera_width" default="160" doc="[pixels]"/>
+  <arg name="camera_height" default="120" doc="[pixels]"/>
+  <arg name="camera_rate" default="10" doc="[Hz] camera frames"/>
   <arg name="classes" doc="class palette YAML; default: classes_village.yaml for the village, classes_office.yaml otherwise"
        default="$(eval find('roam') + '/config/classes_' + ('village' if arg('world') == 'village' else 'office') + '.yaml')"/>
 
@@ -35,6 +38,9 @@
       <param name="odom_offset_x" value="$(arg odom_offset_x)"/>
       <param name="odom_offset_y" value="$(arg odom_offset_y)"/>
       <param name="odom_offset_yaw" value="$(arg odom_offset_yaw)"/>
+      <param name="camera_width" value="$(arg camera_width)"/>
+      <param name="camera_height" value="$(arg camera_height)"/>
+      <param name="camera_rate" value="$(arg camera_rate)"/>
     </node>
   </group>
 </launch>

@@ -3,6 +3,7 @@
 # before catkin_package(), which is where genmsg needs to run.
 
 add_message_files(FILES
+  GroundTruthMetrics.msg
   MapStats.msg
   SemanticOctomap.msg
 )
@@ -11,6 +12,7 @@ add_service_files(FILES
   GetSemanticOctomap.srv
   LoadMap.srv
   SaveMap.srv
+  WriteCsv.srv
 )
 generate_messages(DEPENDENCIES std_msgs geometry_msgs)
 

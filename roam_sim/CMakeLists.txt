@@ -1,6 +1,7 @@
-# roam_sim: simulated worlds, robots and an RGB-D-semantic camera (ROS-free core) and
-# the robot nodelet roam/SimRobot (launch/sim_robot.launch); ground-truth metrics are
-# still to come.
+# roam_sim: simulated worlds, robots, an RGB-D-semantic camera and ground-truth metrics
+# of maps (ROS-free core), the nodelets roam/SimRobot (launch/sim_robot.launch) and
+# roam/GroundTruthMetrics (launch/ground_truth_metrics.launch), and the scripted driver
+# drive_script (scripts/record_bag).
 
 # --- worlds: labelled voxel worlds, procedural village / office, .bt/.ot loading ---
 find_package(octomap REQUIRED)
@@ -14,6 +15,7 @@ add_library(roam_sim_worlds
   src/office_world.cpp
   src/height_class_rules.cpp
   src/octomap_world.cpp
+  src/world_loader.cpp
 )
 target_include_directories(roam_sim_worlds PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}/include ${OCTOMAP_INCLUDE_DIRS})
@@ -33,7 +35,8 @@ if(CATKIN_ENABLE_TESTING)
   # Tests read ../shared (the building scan) and config/ (the class palettes).
   get_filename_component(ROAM_REPOSITORY_DIR ${CMAKE_CURRENT_SOURCE_DIR}/.. REALPATH)
   get_filename_component(ROAM_SHARED_DIR ${ROAM_REPOSITORY_DIR}/../shared ABSOLUTE)
-  set(roam_sim_world_tests test_voxel_world test_procedural_worlds test_sim_classes test_octomap_world)
+  set(roam_sim_world_tests test_voxel_world test_procedural_worlds test_sim_classes test_octomap_world
+                           test_world_loader)
   foreach(t ${roam_sim_world_tests})
     catkin_add_gtest(${t} test/${t}.cpp)
     target_link_libraries(${t} roam_sim_worlds ${OCTOMAP_LIBRARIES} Threads::Threads GTest::gtest_main)
@@ -70,32 +73,22 @@ if(CATKIN_ENABLE_TESTING)
   endforeach()
 endif()
 
-# --- robot: differential-drive kinematics ---
-add_library(roam_sim_robot src/diff_drive.cpp)
+# --- robot: differential-drive kinematics, scripted paths ---
+add_library(roam_sim_robot src/diff_drive.cpp src/drive_script.cpp)
 target_include_directories(roam_sim_robot PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(roam_sim_robot PUBLIC Eigen3::Eigen)
 install(TARGETS roam_sim_robot
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 if(CATKIN_ENABLE_TESTING)
-  catkin_add_gtest(test_diff_drive test/test_diff_drive.cpp)
-  target_link_libraries(test_diff_drive roam_sim_robot GTest::gtest_main)
+  foreach(t test_diff_drive test_drive_script)
+    catkin_add_gtest(${t} test/${t}.cpp)
+    target_link_libraries(${t} roam_sim_robot GTest::gtest_main)
+  endforeach()
 endif()
 
-# --- ROS: the robot nodelet ---
-# roam/SimRobot: world + differential drive + RGB-D-semantic camera of one robot
-# (nodelet_plugins.xml). The class palette is read with semantic_octomap's paletteFromParam.
-add_library(roam_sim_nodelets src/ros/sim_robot_nodelet.cpp)
-target_include_directories(roam_sim_nodelets PRIVATE ${catkin_INCLUDE_DIRS})
-target_link_libraries(roam_sim_nodelets roam_sim_worlds roam_sim_camera roam_sim_robot roam_semantic_octomap_ros
-                      ${catkin_LIBRARIES})
-add_dependencies(roam_sim_nodelets ${roam_EXPORTED_TARGETS})
-install(TARGETS roam_sim_nodelets
-  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
-  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
-
 # --- ground truth: coverage, per-class precision / recall, entropy of a robot's map ---
-add_library(roam_sim_metrics src/ground_truth_metrics.cpp)
+add_library(roam_sim_metrics src/ground_truth_metrics.cpp src/metrics_csv.cpp)
 target_include_directories(roam_sim_metrics PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(roam_sim_metrics PUBLIC roam_semantic_octomap Eigen3::Eigen)
 install(TARGETS roam_sim_metrics
@@ -105,4 +98,32 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_ground_truth_metrics test/test_ground_truth_metrics.cpp)
   target_include_directories(test_ground_truth_metrics PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/test)
   target_link_libraries(test_ground_truth_metrics roam_sim_metrics GTest::gtest_main)
+  catkin_add_gtest(test_metrics_csv test/test_metrics_csv.cpp)
+  target_link_libraries(test_metrics_csv roam_sim_metrics GTest::gtest_main)
 endif()
+
+# --- ROS: the nodelets and the scripted driver ---
+# roam/SimRobot: world + differential drive + RGB-D-semantic camera of one robot;
+# roam/GroundTruthMetrics: the robots' maps scored against the same world
+# (nodelet_plugins.xml). Both read the world from the same parameters
+# (src/ros/world_params.cpp) and the class palette with semantic_octomap's paletteFromParam.
+add_library(roam_sim_nodelets
+  src/ros/world_params.cpp
+  src/ros/sim_robot_nodelet.cpp
+  src/ros/ground_truth_metrics_nodelet.cpp
+)
+target_include_directories(roam_sim_nodelets PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(roam_sim_nodelets roam_sim_worlds roam_sim_camera roam_sim_robot roam_sim_metrics
+                      roam_semantic_octomap_ros ${catkin_LIBRARIES})
+add_dependencies(roam_sim_nodelets ${roam_EXPORTED_TARGETS})
+
+# cmd_vel from a drive script: rosrun roam drive_script square cmd_vel:=/robot1/cmd_vel
+add_executable(drive_script tools/drive_script.cpp)
+target_include_directories(drive_script PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(drive_script roam_sim_robot ${catkin_LIBRARIES})
+set_target_properties(drive_script PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
+
+install(TARGETS roam_sim_nodelets drive_script
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

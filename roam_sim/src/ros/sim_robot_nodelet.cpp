@@ -1,5 +1,6 @@
 // roam/SimRobot: one simulated robot (namespace = robot id). A thin adapter around the
-// ROS-free roam_sim core: a labelled voxel world (village / office / OctoMap file), a
+// ROS-free roam_sim core: a labelled voxel world (village / office / OctoMap file, from the
+// ~world* parameters as in roam/GroundTruthMetrics: roam_sim/ros/world_params.h), a
 // roam::sim::DiffDrive base driven by cmd_vel, and the RGB-D-semantic camera
 // (roam::sim::render). Publishes odom, tf (world -> <id>/odom -> <id>/base_link ->
 // <id>/camera), the ground-truth pose and depth / label / RGB images with camera_info.
@@ -34,11 +35,8 @@
 #include "roam_sim/april_tag.h"
 #include "roam_sim/camera_model.h"
 #include "roam_sim/diff_drive.h"
-#include "roam_sim/height_class_rules.h"
-#include "roam_sim/octomap_world.h"
-#include "roam_sim/office_world.h"
 #include "roam_sim/rgbd_camera.h"
-#include "roam_sim/village_world.h"
+#include "roam_sim/ros/world_params.h"
 #include "semantic_octomap/ros/mapping_params.h"
 #include "semantic_octomap/ros/reason_throttle.h"
 
@@ -55,10 +53,6 @@ Eigen::Isometry3d planarPose(double x, double y, double yaw, double z = 0.0) {
   t.translation() = Eigen::Vector3d(x, y, z);
   t.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   return t;
-}
-
-bool endsWith(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
 /// A 64-bit mix (splitmix64) of the robot's seed and the frame number: every frame its own seed.
@@ -134,9 +128,9 @@ class SimRobotNodelet : public nodelet::Nodelet {
     step_timer_ = nh.createWallTimer(ros::WallDuration(1.0 / rate_), &SimRobotNodelet::onStep, this);
     ros::NodeHandle& mt = getMTNodeHandle();
     camera_timer_ = mt.createWallTimer(ros::WallDuration(1.0 / camera_.rateHz()), &SimRobotNodelet::onCamera, this);
-    NODELET_INFO("simulated robot '%s' in %s: start (%.2f, %.2f, %.2f rad), base at %.0f Hz, camera %dx%d at %.1f Hz, "
+    NODELET_INFO("simulated robot '%s': start (%.2f, %.2f, %.2f rad), base at %.0f Hz, camera %dx%d at %.1f Hz, "
                  "%zu classes%s",
-                 robot_id_.c_str(), world_name_.c_str(), drive_->pose().x, drive_->pose().y, drive_->pose().yaw, rate_,
+                 robot_id_.c_str(), drive_->pose().x, drive_->pose().y, drive_->pose().yaw, rate_,
                  camera_.width(), camera_.height(), camera_.rateHz(), appearance_.classes.size(),
                  tags_.empty() ? "" : (", AprilTag " + std::to_string(tags_.front().id())).c_str());
   }
@@ -252,47 +246,11 @@ class SimRobotNodelet : public nodelet::Nodelet {
     }
   }
 
-  void loadWorld(ros::NodeHandle& pnh) {
-    std::string world = "office", rules_file;
-    int world_seed = 0;
-    double resolution = 0.05, size = 0.0;
-    pnh.param("world", world, world);
-    pnh.param("world_seed", world_seed, world_seed);
-    pnh.param("world_size", size, size);
-    pnh.param("world_resolution", resolution, resolution);
-    pnh.param("class_rules", rules_file, rules_file);
-    if (!(resolution > 0.0)) bad("world_resolution", "must be positive");
+  void loadWorld(const ros::NodeHandle& pnh) {
     const ros::WallTime start = ros::WallTime::now();
-    try {
-      if (world == "village") {
-        if (size <= 0.0) size = 100.0;
-        sim::VillageOptions options;
-        options.resolution = resolution;
-        world_ = std::make_shared<sim::VoxelWorld>(sim::makeVillage(static_cast<uint32_t>(world_seed), size, options));
-      } else if (world == "office") {
-        if (size <= 0.0) size = 30.0;
-        sim::OfficeOptions options;
-        options.resolution = resolution;
-        world_ = std::make_shared<sim::VoxelWorld>(sim::makeOffice(static_cast<uint32_t>(world_seed), size, options));
-      } else if (endsWith(world, ".bt") || endsWith(world, ".ot")) {
-        const sim::HeightClassRules rules =
-            rules_file.empty() ? sim::HeightClassRules::defaults() : sim::HeightClassRules::fromFile(rules_file);
-        double file_resolution = 0.0;
-        pnh.param("world_resolution", file_resolution, file_resolution);  // unset: the file's own
-        world_ = std::make_shared<sim::VoxelWorld>(sim::loadOctomapWorld(world, rules, file_resolution));
-      } else {
-        bad("world", "'village', 'office' or a path to a .bt / .ot file, got '" + world + "'");
-      }
-    } catch (const std::invalid_argument&) {
-      throw;
-    } catch (const std::exception& e) {
-      bad("world", "cannot load '" + world + "': " + e.what());
-    }
-    world_name_ = (world == "village" || world == "office")
-                      ? world + " (seed " + std::to_string(world_seed) + ", " + std::to_string(size).substr(0, 5) + " m)"
-                      : world;
-    NODELET_INFO("world %s: %zu solid voxels of %.3f m, built in %.2f s", world_name_.c_str(), world_->solidVoxelCount(),
-                 world_->resolution(), (ros::WallTime::now() - start).toSec());
+    sim::LoadedWorld loaded = sim::loadWorldFromParams(pnh);
+    world_ = std::make_shared<sim::VoxelWorld>(std::move(loaded.world));
+    NODELET_INFO("world %s, built in %.2f s", loaded.description.c_str(), (ros::WallTime::now() - start).toSec());
   }
 
   // --- base --------------------------------------------------------------------------
@@ -424,7 +382,7 @@ class SimRobotNodelet : public nodelet::Nodelet {
   }
 
   // parameters
-  std::string robot_id_, world_frame_, odom_frame_, base_frame_, camera_frame_, world_name_;
+  std::string robot_id_, world_frame_, odom_frame_, base_frame_, camera_frame_;
   double rate_ = 50.0, cmd_timeout_ = 0.5;
   Eigen::Isometry3d world_T_odom_ = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d base_T_camera_ = Eigen::Isometry3d::Identity();
