@@ -24,4 +24,12 @@ if(CATKIN_ENABLE_TESTING)
   target_include_directories(roam_sim_robot_test PRIVATE ${catkin_INCLUDE_DIRS})
   target_link_libraries(roam_sim_robot_test ${catkin_LIBRARIES})
   add_dependencies(roam_sim_robot_test roam_sim_nodelets)
+  # launch/mapping.launch + launch/ground_truth_metrics.launch fed with
+  # test/bags/office_square.bag (scripts/record_bag): metrics, CSV, bad maps.
+  add_rostest_gtest(roam_ground_truth_metrics_test ground_truth_metrics.test ground_truth_metrics_test.cpp)
+  target_include_directories(roam_ground_truth_metrics_test PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(roam_ground_truth_metrics_test roam_sim_worlds roam_sim_metrics roam_semantic_octomap_ros
+                        ${catkin_LIBRARIES})
+  add_dependencies(roam_ground_truth_metrics_test roam_sim_nodelets roam_semantic_octomap_nodelets
+                   ${roam_EXPORTED_TARGETS})
 endif()
