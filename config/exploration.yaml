@@ -10,9 +10,11 @@ ssmi_planner:                   # roam/SsmiPlanner: Alg. 3 on the robot's semant
   pose_spacing: 1.0             # [m] viewpoints along a candidate path at which its information is counted
   terminal_cost: 1.0            # [m] q(X) of eq. 4.2, added to the path length
   min_goal_distance: 0.8        # [m] frontiers nearer the robot are the unseen ground around it
+  max_approach_distance: 3.0    # [m] an unreachable frontier is approached to the nearest reachable cell this close
   shared_near_range: 1.0        # [m] ray overlaps this close to a viewpoint still count (eq. 4.5)
   look_around_spacing: 1.0      # [m] turn on the spot where nothing is reachable, at most once per place
   look_around_steps: 3          # headings of a look-around, equal turns adding up to one full turn
+  give_up_after: 10.0           # [s] nothing reachable for this long after looking around: exploration done
   check_period: 1.0             # [s] how often the goal is checked (seen on the way: plan again)
   auto_start: true              # plan as soon as map, pose and camera mount are known (else wait for ~plan)
   sensor_type: pinhole          # candidate viewpoints' rays: "pinhole" or "lidar"

@@ -4,6 +4,7 @@
 
 add_message_files(FILES
   FollowerStatus.msg
+  GroundTruthMetrics.msg
   MapStats.msg
   SemanticOctomap.msg
 )
@@ -12,6 +13,7 @@ add_service_files(FILES
   GetSemanticOctomap.srv
   LoadMap.srv
   SaveMap.srv
+  WriteCsv.srv
 )
 generate_messages(DEPENDENCIES std_msgs geometry_msgs)
 

@@ -27,6 +27,14 @@ if(CATKIN_ENABLE_TESTING)
   # launch/sim_robot.launch + launch/explore.launch: one robot explores a small office.
   add_rostest_gtest(roam_explore_test explore.test explore_test.cpp)
   target_include_directories(roam_explore_test PRIVATE ${catkin_INCLUDE_DIRS})
-  target_link_libraries(roam_explore_test ${catkin_LIBRARIES} roam_semantic_octomap_ros roam_sim_worlds roam_sim_metrics)
+  target_link_libraries(roam_explore_test ${catkin_LIBRARIES} roam_semantic_octomap_ros roam_sim_ros roam_sim_metrics)
   add_dependencies(roam_explore_test roam_sim_nodelets roam_semantic_octomap_nodelets roam_ssmi_planner_nodelets)
+  # launch/mapping.launch + launch/ground_truth_metrics.launch fed with
+  # test/bags/office_square.bag (scripts/record_bag): metrics, CSV, bad maps.
+  add_rostest_gtest(roam_ground_truth_metrics_test ground_truth_metrics.test ground_truth_metrics_test.cpp)
+  target_include_directories(roam_ground_truth_metrics_test PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(roam_ground_truth_metrics_test roam_sim_worlds roam_sim_metrics roam_semantic_octomap_ros
+                        ${catkin_LIBRARIES})
+  add_dependencies(roam_ground_truth_metrics_test roam_sim_nodelets roam_semantic_octomap_nodelets
+                   ${roam_EXPORTED_TARGETS})
 endif()

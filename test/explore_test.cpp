@@ -18,7 +18,7 @@
 #include <string>
 
 #include "roam_sim/ground_truth_metrics.h"
-#include "roam_sim/office_world.h"
+#include "roam_sim/ros/world_params.h"
 #include "ros_test_support.h"
 #include "semantic_octomap/map_codec.h"
 #include "semantic_octomap/ros/mapping_params.h"
@@ -31,16 +31,9 @@ class Exploration : public ::testing::Test {
  protected:
   Exploration() : log_(nh_) {}
 
-  /// The office the simulator built, from its parameters.
+  /// The world the simulator built, from its parameters.
   roam::sim::VoxelWorld world() {
-    ros::NodeHandle sim(kNs + "/sim_robot");
-    double size = 0.0;
-    int seed = 0;
-    roam::sim::OfficeOptions options;
-    sim.getParam("world_size", size);
-    sim.getParam("world_seed", seed);
-    sim.getParam("world_door_width", options.door_width);
-    return roam::sim::makeOffice(static_cast<uint32_t>(seed), size, options);
+    return roam::sim::loadWorldFromParams(ros::NodeHandle(kNs + "/sim_robot")).world;
   }
 
   /// The robot's map now, scored against the world.

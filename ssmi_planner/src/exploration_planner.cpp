@@ -42,6 +42,8 @@ ExplorationPlan planExploration(const SemanticOcTree& tree, const OccupancyGrid2
                                 const SensorPattern& pattern, const ExplorationOptions& options) {
   ExplorationPlan plan;
   if (!(options.min_goal_distance >= 0.0)) throw std::invalid_argument("min_goal_distance must not be negative");
+  if (!(options.max_approach_distance >= 0.0))
+    throw std::invalid_argument("max_approach_distance must not be negative");
   int sx, sy;
   if (!grid.cellOf(robot_xy.x(), robot_xy.y(), sx, sy)) return plan;
   const GridPathPlanner planner(grid, options.path);
@@ -51,6 +53,7 @@ ExplorationPlan planExploration(const SemanticOcTree& tree, const OccupancyGrid2
   information_options.shared_near_range = options.shared_near_range;
   TrajectoryInformation information(tree, pattern, information_options);
 
+  std::vector<uint8_t> reachable;  // from the robot, computed for the first unreachable frontier
   for (Frontier& frontier : findFrontiers(grid, options.frontiers)) {
     // The goal: the frontier cell nearest its centroid that the robot fits on. Frontier
     // cells against a wall are free but too close to it to stand on.
@@ -60,12 +63,34 @@ ExplorationPlan planExploration(const SemanticOcTree& tree, const OccupancyGrid2
           (!goal || (cellCentre(grid, cell) - frontier.centroid).squaredNorm() <
                         (cellCentre(grid, *goal) - frontier.centroid).squaredNorm()))
         goal = &cell;
-    if (!goal) continue;
-    frontier.goal = *goal;
-    if ((cellCentre(grid, frontier.goal) - robot_xy).norm() < options.min_goal_distance) continue;
-    const std::vector<Eigen::Vector2i> cells = planner.plan(Eigen::Vector2i(sx, sy), frontier.goal);
+    std::vector<Eigen::Vector2i> cells;
+    if (goal) {
+      frontier.goal = *goal;
+      cells = planner.plan(Eigen::Vector2i(sx, sy), frontier.goal);
+    }
+    bool approach = false;
+    if (cells.empty() && options.max_approach_distance > 0.0) {
+      if (reachable.empty()) reachable = planner.reachableFrom(Eigen::Vector2i(sx, sy));
+      double nearest = options.max_approach_distance;
+      Eigen::Vector2i best(-1, -1);
+      for (int y = 0; y < grid.height; ++y)
+        for (int x = 0; x < grid.width; ++x) {
+          if (!reachable[static_cast<size_t>(y) * grid.width + x]) continue;
+          const double d = (cellCentre(grid, {x, y}) - frontier.centroid).norm();
+          if (d <= nearest) {
+            nearest = d;
+            best = {x, y};
+          }
+        }
+      if (best.x() >= 0) {
+        cells = planner.plan(Eigen::Vector2i(sx, sy), best);
+        approach = true;
+      }
+    }
     if (cells.empty()) continue;
+    if ((cellCentre(grid, cells.back()) - robot_xy).norm() < options.min_goal_distance) continue;
     ExplorationCandidate c;
+    c.approach = approach;
     for (const Eigen::Vector2i& cell : cells) c.path.push_back(cellCentre(grid, cell));
     c.length = planner.length(cells);
     c.value = options.objective == ExplorationObjective::kFrontier

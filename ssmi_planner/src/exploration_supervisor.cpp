@@ -9,10 +9,11 @@ ExplorationSupervisor::ExplorationSupervisor(const ExplorationSupervisorOptions&
     : options_(options), trail_(options.footprint_radius) {
   if (!(options_.look_around_spacing > 0.0)) throw std::invalid_argument("look_around_spacing must be positive");
   if (options_.look_around_steps < 1) throw std::invalid_argument("look_around_steps must be at least 1");
+  if (!(options_.give_up_after >= 0.0)) throw std::invalid_argument("give_up_after must not be negative");
 }
 
 ExplorationDecision ExplorationSupervisor::decide(const SemanticOcTree& tree, const OccupancyGrid2D& grid,
-                                                  const PlanarPose& robot, const SensorPattern& pattern) {
+                                                  const PlanarPose& robot, const SensorPattern& pattern, double now_s) {
   trail_.add(robot.position());
   const OccupancyGrid2D known = trail_.applyTo(grid);
   ExplorationDecision decision;
@@ -28,8 +29,11 @@ ExplorationDecision ExplorationSupervisor::decide(const SemanticOcTree& tree, co
       decision.path.push_back({cells[i].x(), cells[i].y(), d.isZero() ? robot.yaw : std::atan2(d.y(), d.x())});
     }
     decision.path.front() = {robot.x, robot.y, decision.path.front().yaw};
-    goal_ = cells.back();
+    // The frontier cell the path serves (for an approach path, not its end): once it is
+    // no longer a frontier, the path has done its job.
+    goal_ = cellCentre(known, plan.candidates[plan.best].frontier.goal);
     last_look_around_.reset();
+    nothing_since_.reset();
     return decision;
   }
   goal_.reset();
@@ -40,7 +44,9 @@ ExplorationDecision ExplorationSupervisor::decide(const SemanticOcTree& tree, co
     last_look_around_ = robot.position();
     return decision;
   }
-  decision.kind = ExplorationDecision::Kind::kDone;
+  if (!nothing_since_) nothing_since_ = now_s;
+  decision.kind = now_s - *nothing_since_ >= options_.give_up_after ? ExplorationDecision::Kind::kDone
+                                                                    : ExplorationDecision::Kind::kWait;
   return decision;
 }
 

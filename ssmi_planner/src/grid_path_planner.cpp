@@ -45,6 +45,29 @@ bool GridPathPlanner::nearObstacle(const Eigen::Vector2i& c) const {
          near_[static_cast<size_t>(c.y()) * grid_.width + c.x()];
 }
 
+std::vector<uint8_t> GridPathPlanner::reachableFrom(const Eigen::Vector2i& start) const {
+  const int w = grid_.width, h = grid_.height;
+  if (start.x() < 0 || start.y() < 0 || start.x() >= w || start.y() >= h) return {};
+  std::vector<uint8_t> reached(static_cast<size_t>(w) * h, 0);
+  std::vector<Eigen::Vector2i> stack = {start};
+  reached[static_cast<size_t>(start.y()) * w + start.x()] = 1;
+  while (!stack.empty()) {
+    const Eigen::Vector2i c = stack.back();
+    stack.pop_back();
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        const Eigen::Vector2i n(c.x() + dx, c.y() + dy);
+        if (!traversable(n)) continue;
+        uint8_t& r = reached[static_cast<size_t>(n.y()) * w + n.x()];
+        if (!r) {
+          r = 1;
+          stack.push_back(n);
+        }
+      }
+  }
+  return reached;
+}
+
 bool GridPathPlanner::traversable(const Eigen::Vector2i& c) const {
   return c.x() >= 0 && c.y() >= 0 && c.x() < grid_.width && c.y() < grid_.height &&
          clear_[static_cast<size_t>(c.y()) * grid_.width + c.x()];

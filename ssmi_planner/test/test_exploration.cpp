@@ -133,6 +133,34 @@ TEST(ExplorationPlanner, GoalsAreFrontierCellsTheRobotFitsOn) {
   EXPECT_EQ(Eigen::Vector2i(gx, gy), c.frontier.goal);
 }
 
+TEST(ExplorationPlanner, ApproachesFrontiersBehindNarrowGaps) {
+  // A hall (x 1..14) closed by a wall at x = 15 with a 2-cell gap that a 0.3 m robot does
+  // not fit through; behind it free space up to x = 20, then unknown.
+  OccupancyGrid2D g = grid(24, 20, OccupancyGrid2D::kOccupied);
+  setRect(g, 1, 1, 21, 19, OccupancyGrid2D::kFree);
+  setRect(g, 21, 0, 24, 20, OccupancyGrid2D::kUnknown);
+  setRect(g, 15, 0, 16, 20, OccupancyGrid2D::kOccupied);
+  setRect(g, 15, 9, 16, 11, OccupancyGrid2D::kFree);
+  ExplorationOptions options;
+  options.objective = ExplorationObjective::kFrontier;
+  options.path.robot_radius = 0.3;
+  SemanticOcTree tree(test::Corridor::options());
+  const SensorPattern fan = SensorPattern::lidar(16, 2 * M_PI, 1, 0.0, 0.0, 4.0);
+  const Eigen::Vector2d robot(0.5, 2.0);
+  ExplorationPlan plan = planExploration(tree, g, robot, fan, options);
+  ASSERT_EQ(plan.candidates.size(), 1u);
+  const ExplorationCandidate& c = plan.candidates[0];
+  EXPECT_TRUE(c.approach);
+  // The path ends in the hall at the cell nearest to the frontier (x = 20), before the gap.
+  EXPECT_LT(c.path.back().x(), 15 * 0.2);
+  EXPECT_GT(c.path.back().x(), 12 * 0.2);
+  EXPECT_NEAR(c.path.back().y(), 2.0, 0.3);
+  options.max_approach_distance = 0.0;  // off: the frontier is out of reach
+  EXPECT_TRUE(planExploration(tree, g, robot, fan, options).candidates.empty());
+  options.max_approach_distance = 1.0;  // the hall's nearest cell is farther than that
+  EXPECT_TRUE(planExploration(tree, g, robot, fan, options).candidates.empty());
+}
+
 TEST(ViewpointsAlong, EverySpacingAndTheEnd) {
   std::vector<Eigen::Vector2d> path;
   for (int i = 0; i <= 25; ++i) path.emplace_back(0.2 * i, 0.0);  // 5 m along x

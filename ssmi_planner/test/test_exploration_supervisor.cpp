@@ -23,7 +23,7 @@ TEST(ExplorationSupervisor, LooksAroundOncePerPlaceThenIsDone) {
   const OccupancyGrid2D nothing = projectToGrid(empty, GridProjectionOptions());
   ExplorationSupervisor supervisor(options());
   const PlanarPose robot{1.0, 2.0, 0.5};
-  ExplorationDecision d = supervisor.decide(empty, nothing, robot, kFan);
+  ExplorationDecision d = supervisor.decide(empty, nothing, robot, kFan, 0.0);
   ASSERT_EQ(d.kind, ExplorationDecision::Kind::kLookAround);
   ASSERT_EQ(d.path.size(), 3u);
   for (const PlanarPose& p : d.path) {
@@ -32,17 +32,19 @@ TEST(ExplorationSupervisor, LooksAroundOncePerPlaceThenIsDone) {
   }
   EXPECT_NEAR(wrapAngle(d.path.back().yaw - robot.yaw), 0.0, 1e-12);  // a full turn
   EXPECT_NEAR(wrapAngle(d.path.front().yaw - robot.yaw), 2 * M_PI / 3, 1e-12);
-  // Still nothing after looking around at the same place: done.
-  EXPECT_EQ(supervisor.decide(empty, nothing, robot, kFan).kind, ExplorationDecision::Kind::kDone);
+  // Still nothing after looking around at the same place: wait for the map, then give up.
+  EXPECT_EQ(supervisor.decide(empty, nothing, robot, kFan, 1.0).kind, ExplorationDecision::Kind::kWait);
+  EXPECT_EQ(supervisor.decide(empty, nothing, robot, kFan, 10.9).kind, ExplorationDecision::Kind::kWait);
+  EXPECT_EQ(supervisor.decide(empty, nothing, robot, kFan, 11.0).kind, ExplorationDecision::Kind::kDone);
   // Somewhere else, it is worth looking around again.
-  EXPECT_EQ(supervisor.decide(empty, nothing, {3.0, 2.0, 0.0}, kFan).kind, ExplorationDecision::Kind::kLookAround);
+  EXPECT_EQ(supervisor.decide(empty, nothing, {3.0, 2.0, 0.0}, kFan, 12.0).kind, ExplorationDecision::Kind::kLookAround);
 }
 
 TEST(ExplorationSupervisor, FollowsTheBestFrontierUntilItsGoalIsSeen) {
   test::Corridor c;
   ExplorationSupervisor supervisor(options());
   const PlanarPose robot{0.1, 0.1, M_PI};
-  const ExplorationDecision d = supervisor.decide(c.tree, c.projected, robot, kFan);
+  const ExplorationDecision d = supervisor.decide(c.tree, c.projected, robot, kFan, 0.0);
   ASSERT_EQ(d.kind, ExplorationDecision::Kind::kFollowPath);
   ASSERT_GE(d.plan.best, 0);
   ASSERT_GE(d.path.size(), 2u);
@@ -75,7 +77,7 @@ TEST(ExplorationSupervisor, IgnoresFrontiersNearTheRobot) {
   ExplorationSupervisorOptions o = options();
   o.exploration.min_goal_distance = 10.0;  // both corridor ends are nearer
   ExplorationSupervisor supervisor(o);
-  EXPECT_EQ(supervisor.decide(c.tree, c.projected, {0.1, 0.1, 0.0}, kFan).kind,
+  EXPECT_EQ(supervisor.decide(c.tree, c.projected, {0.1, 0.1, 0.0}, kFan, 0.0).kind,
             ExplorationDecision::Kind::kLookAround);
 }
 

@@ -27,6 +27,10 @@ struct ExplorationOptions {
   /// [m] frontiers whose goal cell is nearer to the robot are not candidates (the unseen
   /// ground right around a robot whose camera looks ahead is no place to go).
   double min_goal_distance = 0.0;
+  /// [m] a frontier the robot cannot reach (e.g. behind a door that looks too narrow from
+  /// afar) is approached instead: a path to the reachable cell nearest to it, if that lies
+  /// within this distance of the frontier. 0: unreachable frontiers are skipped.
+  double max_approach_distance = 3.0;
   /// The sensor on the base (base frame: x forward, z up, at z = 0 of the world).
   Eigen::Isometry3d base_T_sensor = Eigen::Isometry3d(Eigen::Translation3d(0.0, 0.0, 0.5));
   double shared_near_range = 1.0;  ///< see TrajectoryInformationOptions
@@ -35,6 +39,7 @@ struct ExplorationOptions {
 struct ExplorationCandidate {
   Frontier frontier;
   std::vector<Eigen::Vector2d> path;  ///< [m] cell centres, from the robot to the frontier
+  bool approach = false;              ///< the path ends short of the frontier (max_approach_distance)
   double length = 0.0;                ///< [m]
   double value = 0.0;                 ///< information [nats] or frontier cells
   double score = 0.0;                 ///< value / (length + terminal cost), eq. (4.2)

@@ -30,6 +30,9 @@ class GridPathPlanner {
   /// start cell is accepted even inside the inflation (a robot that brushed a wall
   /// must still be able to leave); the goal must be a free cell.
   std::vector<Eigen::Vector2i> plan(const Eigen::Vector2i& start, const Eigen::Vector2i& goal) const;
+  /// Per cell (row-major like the grid): whether plan() from `start` reaches it (the
+  /// traversable cells 8-connected to the start). Empty outside the grid.
+  std::vector<uint8_t> reachableFrom(const Eigen::Vector2i& start) const;
   bool traversable(const Eigen::Vector2i& cell) const;
   /// Whether the robot standing at `cell` would touch an occupied cell (within its
   /// radius of one); false outside the grid.

@@ -43,6 +43,10 @@ ExplorationSupervisorOptions supervisorOptionsFromRos(const ros::NodeHandle& nh)
   if (!(o.look_around_spacing > 0.0)) bad("look_around_spacing", "must be positive");
   nh.param("look_around_steps", o.look_around_steps, o.look_around_steps);
   if (o.look_around_steps < 1) bad("look_around_steps", "must be at least 1");
+  nh.param("give_up_after", o.give_up_after, o.give_up_after);
+  if (!(o.give_up_after >= 0.0)) bad("give_up_after", "must not be negative");
+  nh.param("max_approach_distance", e.max_approach_distance, e.max_approach_distance);
+  if (!(e.max_approach_distance >= 0.0)) bad("max_approach_distance", "must not be negative");
   return o;
 }
 

@@ -115,6 +115,10 @@ class SsmiPlannerNodelet : public nodelet::Nodelet {
       if (auto_start_) plan("start");
       return;
     }
+    if (waiting_) {
+      plan("waiting for a reachable frontier");
+      return;
+    }
     if (!supervisor_.goal() || !last_path_stamp_) return;
     const std::shared_ptr<const SharedSemanticMap> map = map_source_->map();
     if (!map) return;
@@ -152,10 +156,11 @@ class SsmiPlannerNodelet : public nodelet::Nodelet {
     OccupancyGrid2D grid;
     const ExplorationDecision decision = map->read([&](const SemanticOcTree& tree) {
       grid = projectToGrid(tree, projection_);
-      return supervisor_.decide(tree, grid, *robot, pattern_);
+      return supervisor_.decide(tree, grid, *robot, pattern_, ros::WallTime::now().toSec());
     });
     const double plan_ms = (ros::WallTime::now() - start).toSec() * 1e3;
     started_ = true;
+    waiting_ = decision.kind == ExplorationDecision::Kind::kWait;
     frontiers_pub_.publish(frontierMarkers(decision.plan, grid, world_frame_, ros::Time::now(), kMarkerHeight));
     std::string outcome;
     if (decision.kind == ExplorationDecision::Kind::kDone) {
@@ -163,6 +168,10 @@ class SsmiPlannerNodelet : public nodelet::Nodelet {
       publishPath({});
       outcome = "no plan: no reachable frontier is left; exploration done";
       NODELET_INFO("%s (%s)", outcome.c_str(), why.c_str());
+    } else if (waiting_) {
+      publishPath({});
+      outcome = "no plan: nothing reachable yet, waiting for the map";
+      if (log_throttle_.shouldLog("waiting")) NODELET_INFO("%s (%s)", outcome.c_str(), why.c_str());
     } else {
       publishPath(decision.path);
       if (decision.kind == ExplorationDecision::Kind::kLookAround) {
@@ -170,8 +179,8 @@ class SsmiPlannerNodelet : public nodelet::Nodelet {
       } else {
         const ExplorationCandidate& best = decision.plan.candidates[decision.plan.best];
         char text[200];
-        std::snprintf(text, sizeof(text), "path of %.1f m to the frontier at (%.1f, %.1f), %s %.3g, score %.3g (best of %zu)",
-                      best.length, best.path.back().x(), best.path.back().y(),
+        std::snprintf(text, sizeof(text), "path of %.1f m %s the frontier at (%.1f, %.1f), %s %.3g, score %.3g (best of %zu)",
+                      best.length, best.approach ? "towards" : "to", best.frontier.centroid.x(), best.frontier.centroid.y(),
                       objective_name_ == "frontier" ? "cells" : "nats", best.value, best.score,
                       decision.plan.candidates.size());
         outcome = text;
@@ -223,7 +232,7 @@ class SsmiPlannerNodelet : public nodelet::Nodelet {
 
   // state (all callbacks run on the nodelet's single-threaded queue)
   ExplorationSupervisor supervisor_{ExplorationSupervisorOptions()};
-  bool mount_known_ = false, started_ = false, done_ = false;
+  bool mount_known_ = false, started_ = false, waiting_ = false, done_ = false;
   std::optional<ros::Time> last_path_stamp_;
   ReasonThrottle log_throttle_{5.0};
 

@@ -14,7 +14,8 @@ namespace roam {
 
 /// ~objective ("ssmi" | "fsmi" | "frontier"), ~frontier_min_cells, ~robot_radius,
 /// ~pose_spacing, ~terminal_cost, ~min_goal_distance, ~shared_near_range,
-/// ~footprint_radius (default: ~robot_radius), ~look_around_spacing, ~look_around_steps.
+/// ~max_approach_distance, ~footprint_radius (default: ~robot_radius),
+/// ~look_around_spacing, ~look_around_steps, ~give_up_after.
 ExplorationSupervisorOptions supervisorOptionsFromRos(const ros::NodeHandle& private_nh);
 
 /// The rays a candidate viewpoint observes (in the camera's optical frame):
