@@ -34,3 +34,20 @@ add_executable(bench_information tools/bench_information.cpp)
 target_link_libraries(bench_information roam_ssmi_planner roam_synthetic_scene)
 set_target_properties(bench_information PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
 install(TARGETS bench_information RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+
+# The SE(3) viewpoint optimiser of Ch. 5 (ROS-free): Lie-group algebra (Sec. 2.4),
+# the viewpoint grid with cached information, free distance, weights (5.13)-(5.14),
+# the objective (5.12) with its gradient (5.15), and Alg. 4.
+add_library(roam_viewpoint_optimizer
+  src/se3.cpp
+)
+target_link_libraries(roam_viewpoint_optimizer PUBLIC roam_ssmi_planner PRIVATE ${OpenCV_LIBS})
+target_include_directories(roam_viewpoint_optimizer PRIVATE ${OpenCV_INCLUDE_DIRS})
+install(TARGETS roam_viewpoint_optimizer
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  catkin_add_gtest(test_se3 test/test_se3.cpp)
+  target_link_libraries(test_se3 roam_viewpoint_optimizer GTest::gtest_main)
+endif()
