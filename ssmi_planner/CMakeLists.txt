@@ -40,6 +40,14 @@ install(TARGETS bench_information RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTI
 # the objective (5.12) with its gradient (5.15), and Alg. 4.
 add_library(roam_viewpoint_optimizer
   src/se3.cpp
+  src/free_distance.cpp
+  src/planar_semantic_map.cpp
+  src/viewpoint_grid.cpp
+  src/viewpoint_information.cpp
+  src/viewpoint_weights.cpp
+  src/viewpoint_objective.cpp
+  src/initial_trajectory.cpp
+  src/viewpoint_optimizer.cpp
 )
 target_link_libraries(roam_viewpoint_optimizer PUBLIC roam_ssmi_planner PRIVATE ${OpenCV_LIBS})
 target_include_directories(roam_viewpoint_optimizer PRIVATE ${OpenCV_INCLUDE_DIRS})
@@ -49,5 +57,9 @@ install(TARGETS roam_viewpoint_optimizer
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_se3 test/test_se3.cpp)
-  target_link_libraries(test_se3 roam_viewpoint_optimizer GTest::gtest_main)
+  catkin_add_gtest(test_viewpoint_information test/test_viewpoint_information.cpp)
+  catkin_add_gtest(test_viewpoint_optimizer test/test_viewpoint_optimizer.cpp)
+  foreach(t test_se3 test_viewpoint_information test_viewpoint_optimizer)
+    target_link_libraries(${t} roam_viewpoint_optimizer GTest::gtest_main)
+  endforeach()
 endif()

@@ -55,7 +55,7 @@ class LeafFinder {
   const unsigned max_depth_;
   const SemanticOcTreeNode* path_[17];  ///< the nodes from the root to the last lookup
   unsigned last_depth_ = 0;             ///< deepest valid entry of path_
-  octomap::OcTreeKey last_;
+  octomap::OcTreeKey last_{0, 0, 0};  ///< any key: the first lookup starts at the root
 };
 
 /// The voxels a ray visits, in order, as octomap's computeRayKeys walks them (a 3-D
@@ -103,26 +103,48 @@ class ElementWalk {
   double t_max_[3], t_delta_[3], length_;
 };
 
-}  // namespace
+/// The elements of a precomputed ray translated to a new origin voxel, with the
+/// interface of ElementWalk.
+class OffsetWalk {
+ public:
+  OffsetWalk(const octomap::OcTreeKey& origin, const RayKeyOffsets& ray) : origin_(origin), ray_(ray) { valid_ = set(); }
+  bool valid() const { return valid_; }
+  const octomap::OcTreeKey& key() const { return current_; }
+  bool next() {
+    ++index_;
+    return valid_ = set();
+  }
 
-SrleRay SrleRayCaster::cast(const octomap::point3d& origin, const octomap::point3d& direction, double max_range,
-                            std::vector<octomap::OcTreeKey>* element_keys) const {
+ private:
+  bool set() {
+    if (index_ >= ray_.offsets.size()) return false;
+    for (int a = 0; a < 3; ++a) {
+      const int32_t k = static_cast<int32_t>(origin_.k[a]) + ray_.offsets[index_][a];
+      if (k < 0 || k > 0xFFFF) return false;
+      current_.k[a] = static_cast<octomap::key_type>(k);
+    }
+    return true;
+  }
+
+  const octomap::OcTreeKey origin_;
+  const RayKeyOffsets& ray_;
+  size_t index_ = 0;
+  bool valid_;
+  octomap::OcTreeKey current_;
+};
+
+/// SRLE runs along the elements of `walk` (Def. 3): one lookup per leaf or unknown
+/// cube, equal consecutive leaves merged, stopped once p(free) of the elements so far
+/// falls below exp(log_free_limit).
+template <class Walk>
+SrleRay runsAlong(const SemanticOcTree& tree, double prior_occupancy, double log_free_limit, Walk& walk,
+                  std::vector<octomap::OcTreeKey>* element_keys) {
   SrleRay ray;
-  if (element_keys) element_keys->clear();
-  const double norm = direction.norm();
-  octomap::OcTreeKey origin_key, end_key;
-  if (!(norm > 0.0) || !std::isfinite(norm) || !(max_range > 0.0) || !std::isfinite(max_range) ||
-      !tree_.coordToKeyChecked(origin, origin_key))
-    return ray;
-  const octomap::point3d end = origin + direction * static_cast<float>(max_range / norm);
-  if (!tree_.coordToKeyChecked(end, end_key)) return ray;
-
-  const unsigned max_depth = tree_.getTreeDepth();
-  ElementWalk walk(tree_, origin, end, origin_key, end_key);
-  LeafFinder leaves(tree_);
+  const unsigned max_depth = tree.getTreeDepth();
+  LeafFinder leaves(tree);
   double log_free = 0.0;
   bool more = true;
-  while (more && log_free >= log_free_limit_) {
+  while (more && log_free >= log_free_limit) {
     // One lookup for the leaf (or unknown cube) of the current element, then along
     // the ray while the elements stay inside it.
     const octomap::OcTreeKey first = walk.key();
@@ -140,7 +162,7 @@ SrleRay SrleRayCaster::cast(const octomap::point3d& origin, const octomap::point
       ++width;
       more = walk.next();
     } while (more && inCube(walk.key()));
-    const SemanticLogOdds* h = node ? &node->semantics() : &tree_.prior();
+    const SemanticLogOdds* h = node ? &node->semantics() : &tree.prior();
     if (!ray.runs.empty() && (ray.runs.back().log_odds == h || *ray.runs.back().log_odds == *h))
       ray.runs.back().width += width;
     else
@@ -148,12 +170,53 @@ SrleRay SrleRayCaster::cast(const octomap::point3d& origin, const octomap::point
     ray.elements += width;
     // log p(free) = -log(1 + exp(occupancy log-odds)) per element; a leaf's value is
     // its occupancy log-odds.
-    if (log_free_limit_ > -std::numeric_limits<double>::infinity()) {
-      const double occupancy = node ? node->getLogOdds() : prior_occupancy_;
+    if (log_free_limit > -std::numeric_limits<double>::infinity()) {
+      const double occupancy = node ? node->getLogOdds() : prior_occupancy;
       log_free -= width * std::log1p(std::exp(occupancy));
     }
   }
   return ray;
+}
+
+}  // namespace
+
+SrleRay SrleRayCaster::cast(const octomap::point3d& origin, const octomap::point3d& direction, double max_range,
+                            std::vector<octomap::OcTreeKey>* element_keys) const {
+  if (element_keys) element_keys->clear();
+  const double norm = direction.norm();
+  octomap::OcTreeKey origin_key, end_key;
+  if (!(norm > 0.0) || !std::isfinite(norm) || !(max_range > 0.0) || !std::isfinite(max_range) ||
+      !tree_.coordToKeyChecked(origin, origin_key))
+    return {};
+  const octomap::point3d end = origin + direction * static_cast<float>(max_range / norm);
+  if (!tree_.coordToKeyChecked(end, end_key)) return {};
+  ElementWalk walk(tree_, origin, end, origin_key, end_key);
+  return runsAlong(tree_, prior_occupancy_, log_free_limit_, walk, element_keys);
+}
+
+RayKeyOffsets SrleRayCaster::keyOffsets(const octomap::point3d& origin, const octomap::point3d& direction,
+                                        double max_range) const {
+  RayKeyOffsets ray;
+  const double norm = direction.norm();
+  octomap::OcTreeKey origin_key, end_key;
+  if (!(norm > 0.0) || !std::isfinite(norm) || !(max_range > 0.0) || !std::isfinite(max_range) ||
+      !tree_.coordToKeyChecked(origin, origin_key))
+    return ray;
+  const octomap::point3d end = origin + direction * static_cast<float>(max_range / norm);
+  if (!tree_.coordToKeyChecked(end, end_key)) return ray;
+  ElementWalk walk(tree_, origin, end, origin_key, end_key);
+  do {
+    std::array<int32_t, 3> offset;
+    for (int a = 0; a < 3; ++a) offset[a] = static_cast<int32_t>(walk.key().k[a]) - origin_key.k[a];
+    ray.offsets.push_back(offset);
+  } while (walk.next());
+  return ray;
+}
+
+SrleRay SrleRayCaster::cast(const octomap::OcTreeKey& origin_key, const RayKeyOffsets& offsets) const {
+  OffsetWalk walk(origin_key, offsets);
+  if (!walk.valid()) return {};
+  return runsAlong(tree_, prior_occupancy_, log_free_limit_, walk, nullptr);
 }
 
 }  // namespace roam

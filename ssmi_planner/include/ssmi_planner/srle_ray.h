@@ -3,6 +3,8 @@
 
 #include <octomap/octomap_types.h>
 
+#include <array>
+#include <cstdint>
 #include <limits>
 #include <vector>
 
@@ -27,6 +29,14 @@ struct SrleRay {
   int numRuns() const { return static_cast<int>(runs.size()); }  ///< Q
 };
 
+/// A ray cast once, as the key offsets of its elements from its origin voxel. Added
+/// to the key of another origin with the same position inside its voxel, they are
+/// exactly the elements of the same ray from there: rays precomputed once per
+/// orientation and translated per viewpoint (Sec. 5.4).
+struct RayKeyOffsets {
+  std::vector<std::array<int32_t, 3>> offsets;
+};
+
 /// Casts rays through a semantic octree into SRLE runs (Def. 3): one tree lookup per
 /// leaf (or unknown cube, which carries the prior h_0) a ray crosses, consecutive
 /// leaves with equal log-odds merged. The elements are those octomap's
@@ -47,6 +57,13 @@ class SrleRayCaster {
   /// receives the keys of the elements in order.
   SrleRay cast(const octomap::point3d& origin, const octomap::point3d& direction, double max_range,
                std::vector<octomap::OcTreeKey>* element_keys = nullptr) const;
+
+  /// The elements cast() visits from `origin`, as offsets from its key (empty in the
+  /// cases cast() returns an empty ray).
+  RayKeyOffsets keyOffsets(const octomap::point3d& origin, const octomap::point3d& direction, double max_range) const;
+  /// The ray `offsets` translated to the voxel `origin_key`: the same runs as cast()
+  /// from the translated origin. It ends early where it would leave the key range.
+  SrleRay cast(const octomap::OcTreeKey& origin_key, const RayKeyOffsets& offsets) const;
 
  private:
   const SemanticOcTree& tree_;

@@ -1,0 +1,99 @@
+#include "ssmi_planner/viewpoint_weights.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace roam {
+
+void ViewpointWeightOptions::validate() const {
+  if (!(xi_max > 0.0) || !std::isfinite(xi_max)) throw std::invalid_argument("ViewpointWeights: xi_max must be positive");
+  if (!(gamma.minCoeff() > 0.0) || !gamma.allFinite())
+    throw std::invalid_argument("ViewpointWeights: Gamma must be positive");
+}
+
+ViewpointWeights::ViewpointWeights(const ViewpointWeightOptions& options) : options_(options) { options.validate(); }
+
+double ViewpointWeights::distance(const Eigen::Isometry3d& X, const Eigen::Isometry3d& V) const {
+  const se3::Vector6d xi = se3::logSE3(X.inverse() * V);
+  return M_PI / options_.xi_max * std::sqrt(xi.dot(options_.gamma.cwiseProduct(xi)));
+}
+
+const std::vector<NeighbourViewpoint>& ViewpointWeights::neighbourhood(const Eigen::Isometry3d& X,
+                                                                       const ViewpointGrid& grid,
+                                                                       bool with_gradient) {
+  neighbours_.clear();
+  const double c = M_PI / options_.xi_max, limit = options_.xi_max * options_.xi_max;
+  const Eigen::Vector3d gamma_rho = options_.gamma.head<3>(), gamma_theta = options_.gamma.tail<3>();
+  const Eigen::Matrix3d Rt = X.linear().transpose();
+  const Eigen::Vector3d p = X.translation();
+
+  // xi_XV = [J_l^-1(theta) t; theta] with theta = log(R_X^T R_V), t = R_X^T (v - p):
+  // everything that depends on the orientation only is computed once per orientation.
+  struct Orientation {
+    int r;
+    Eigen::Vector3d theta, gamma_theta;  ///< theta and Gamma_theta theta
+    double theta_term;                    ///< theta^T Gamma_theta theta
+    Eigen::Matrix3d inverse;              ///< J_l^-1(theta)
+    se3::LeftJacobianQ Q;
+  };
+  thread_local std::vector<Orientation> orientations;
+  orientations.clear();
+  double smallest_theta_term = limit;
+  for (int r = 0; r < grid.numOrientations(); ++r) {
+    const Eigen::Vector3d theta = se3::logSO3(Rt * grid.rotation(r));
+    const double term = theta.dot(gamma_theta.cwiseProduct(theta));
+    if (term > limit) continue;
+    orientations.push_back({r, theta, gamma_theta.cwiseProduct(theta), term, se3::leftJacobianInverseSO3(theta),
+                            se3::LeftJacobianQ(theta)});
+    smallest_theta_term = std::min(smallest_theta_term, term);
+  }
+  if (orientations.empty()) return neighbours_;
+
+  // |t| = |J_l(theta) rho| <= |rho| (J_l averages rotations), and
+  // rho^T Gamma_rho rho <= xi_max^2 - theta^T Gamma_theta theta bounds |rho|.
+  const double reach = std::sqrt((limit - smallest_theta_term) / gamma_rho.minCoeff());
+  int cx, cy;
+  grid.cellOf(p.x(), p.y(), cx, cy);
+  const int cells = static_cast<int>(std::ceil(reach / grid.resolution())) + 1;
+  for (int y = cy - cells; y <= cy + cells; ++y)
+    for (int x = cx - cells; x <= cx + cells; ++x) {
+      if (!grid.valid(x, y)) continue;
+      const Eigen::Vector3d t = Rt * (grid.position(x, y) - p);
+      if (t.squaredNorm() > reach * reach) continue;
+      for (const Orientation& o : orientations) {
+        const Eigen::Vector3d rho = o.inverse * t;
+        const double squared = rho.dot(gamma_rho.cwiseProduct(rho)) + o.theta_term;
+        if (squared > limit) continue;  // delta > pi: upsilon = 0
+        const double delta = c * std::sqrt(squared);
+        NeighbourViewpoint n{x, y, o.r, 1.0 + std::cos(delta), se3::Vector6d::Zero()};
+        if (with_gradient) {
+          // grad w = c^2 (sin delta / delta) J_l^-T(xi) Gamma xi, with
+          // J_l^-1 = [J^-1, -J^-1 Q J^-1; 0, J^-1] transposed onto [Gamma rho; Gamma theta].
+          const double sinc = delta < 1e-4 ? 1.0 - delta * delta / 6.0 : std::sin(delta) / delta;
+          const Eigen::Vector3d u = o.inverse.transpose() * gamma_rho.cwiseProduct(rho);
+          const Eigen::Vector3d v = o.inverse.transpose() * (o.gamma_theta - o.Q.transposeTimes(rho, u));
+          n.gradient << u, v;
+          n.gradient *= c * c * sinc;
+        }
+        neighbours_.push_back(n);
+      }
+    }
+  return neighbours_;
+}
+
+std::vector<WeightedViewpoint> ViewpointWeights::weights(const Eigen::Isometry3d& X, const ViewpointGrid& grid) {
+  const std::vector<NeighbourViewpoint>& n = neighbourhood(X, grid, true);
+  double eta = 0.0;
+  se3::Vector6d eta_gradient = se3::Vector6d::Zero();
+  for (const NeighbourViewpoint& v : n) {
+    eta += v.weight;
+    eta_gradient += v.gradient;
+  }
+  std::vector<WeightedViewpoint> out;
+  out.reserve(n.size());
+  for (const NeighbourViewpoint& v : n)
+    out.push_back({v.x, v.y, v.r, v.weight / eta, (v.gradient * eta - v.weight * eta_gradient) / (eta * eta)});
+  return out;
+}
+
+}  // namespace roam
