@@ -63,3 +63,14 @@ if(CATKIN_ENABLE_TESTING)
     target_link_libraries(${t} roam_viewpoint_optimizer GTest::gtest_main)
   endforeach()
 endif()
+
+# The street drive both planner benchmarks map (tools/street_drive.h).
+add_library(roam_street_drive STATIC tools/street_drive.cpp)
+target_link_libraries(roam_street_drive PUBLIC roam_synthetic_scene Eigen3::Eigen)
+target_link_libraries(bench_information roam_street_drive)
+
+# Alg. 4 on the street drive: rosrun roam bench_viewpoints
+add_executable(bench_viewpoints tools/bench_viewpoints.cpp)
+target_link_libraries(bench_viewpoints roam_viewpoint_optimizer roam_street_drive)
+set_target_properties(bench_viewpoints PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
+install(TARGETS bench_viewpoints RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

@@ -29,12 +29,22 @@ const std::vector<NeighbourViewpoint>& ViewpointWeights::neighbourhood(const Eig
 
   // xi_XV = [J_l^-1(theta) t; theta] with theta = log(R_X^T R_V), t = R_X^T (v - p):
   // everything that depends on the orientation only is computed once per orientation.
+  // At |theta| = pi (a viewpoint facing exactly away, common when paths run along the
+  // grid) log has two values, +-theta, and delta a kink: the gradient there is the
+  // mean of both branches, the one central differences see.
+  struct Branch {
+    Eigen::Vector3d gamma_theta;  ///< Gamma_theta theta
+    Eigen::Matrix3d inverse;      ///< J_l^-1(theta)
+    se3::LeftJacobianQ Q;
+  };
   struct Orientation {
     int r;
-    Eigen::Vector3d theta, gamma_theta;  ///< theta and Gamma_theta theta
-    double theta_term;                    ///< theta^T Gamma_theta theta
-    Eigen::Matrix3d inverse;              ///< J_l^-1(theta)
-    se3::LeftJacobianQ Q;
+    double theta_term;  ///< theta^T Gamma_theta theta, the same for both branches
+    int branches;
+    Branch branch[2];
+  };
+  auto branchOf = [&](const Eigen::Vector3d& theta) {
+    return Branch{gamma_theta.cwiseProduct(theta), se3::leftJacobianInverseSO3(theta), se3::LeftJacobianQ(theta)};
   };
   thread_local std::vector<Orientation> orientations;
   orientations.clear();
@@ -43,11 +53,21 @@ const std::vector<NeighbourViewpoint>& ViewpointWeights::neighbourhood(const Eig
     const Eigen::Vector3d theta = se3::logSO3(Rt * grid.rotation(r));
     const double term = theta.dot(gamma_theta.cwiseProduct(theta));
     if (term > limit) continue;
-    orientations.push_back({r, theta, gamma_theta.cwiseProduct(theta), term, se3::leftJacobianInverseSO3(theta),
-                            se3::LeftJacobianQ(theta)});
+    const bool at_pi = M_PI - theta.norm() < 1e-9;
+    orientations.push_back({r, term, at_pi ? 2 : 1, {branchOf(theta), branchOf(at_pi ? -theta : theta)}});
     smallest_theta_term = std::min(smallest_theta_term, term);
   }
   if (orientations.empty()) return neighbours_;
+
+  // grad w = c^2 (sin delta / delta) J_l^-T(xi) Gamma xi, with
+  // J_l^-1 = [J^-1, -J^-1 Q J^-1; 0, J^-1] transposed onto [Gamma rho; Gamma theta].
+  auto gradientOf = [&](const Branch& b, const Eigen::Vector3d& rho) {
+    const Eigen::Vector3d u = b.inverse.transpose() * gamma_rho.cwiseProduct(rho);
+    const Eigen::Vector3d v = b.inverse.transpose() * (b.gamma_theta - b.Q.transposeTimes(rho, u));
+    se3::Vector6d g;
+    g << u, v;
+    return g;
+  };
 
   // |t| = |J_l(theta) rho| <= |rho| (J_l averages rotations), and
   // rho^T Gamma_rho rho <= xi_max^2 - theta^T Gamma_theta theta bounds |rho|.
@@ -61,18 +81,15 @@ const std::vector<NeighbourViewpoint>& ViewpointWeights::neighbourhood(const Eig
       const Eigen::Vector3d t = Rt * (grid.position(x, y) - p);
       if (t.squaredNorm() > reach * reach) continue;
       for (const Orientation& o : orientations) {
-        const Eigen::Vector3d rho = o.inverse * t;
+        const Eigen::Vector3d rho = o.branch[0].inverse * t;
         const double squared = rho.dot(gamma_rho.cwiseProduct(rho)) + o.theta_term;
         if (squared > limit) continue;  // delta > pi: upsilon = 0
         const double delta = c * std::sqrt(squared);
         NeighbourViewpoint n{x, y, o.r, 1.0 + std::cos(delta), se3::Vector6d::Zero()};
         if (with_gradient) {
-          // grad w = c^2 (sin delta / delta) J_l^-T(xi) Gamma xi, with
-          // J_l^-1 = [J^-1, -J^-1 Q J^-1; 0, J^-1] transposed onto [Gamma rho; Gamma theta].
           const double sinc = delta < 1e-4 ? 1.0 - delta * delta / 6.0 : std::sin(delta) / delta;
-          const Eigen::Vector3d u = o.inverse.transpose() * gamma_rho.cwiseProduct(rho);
-          const Eigen::Vector3d v = o.inverse.transpose() * (o.gamma_theta - o.Q.transposeTimes(rho, u));
-          n.gradient << u, v;
+          n.gradient = gradientOf(o.branch[0], rho);
+          if (o.branches == 2) n.gradient = 0.5 * (n.gradient + gradientOf(o.branch[1], o.branch[1].inverse * t));
           n.gradient *= c * c * sinc;
         }
         neighbours_.push_back(n);

@@ -222,6 +222,24 @@ TEST(ViewpointObjective, ClosedFormGradientMatchesFiniteDifferences) {
     }
 }
 
+TEST(ViewpointObjective, GradientAtPosesFacingAwayFromViewpointsByExactlyPi) {
+  // Grid-aligned paths give headings of multiples of 45 degrees: the viewpoints of the
+  // opposite heading lie on log's cut locus (|theta| = pi), where delta has a kink.
+  TestMap map;
+  std::mt19937 rng(24);
+  test_maps::randomMap(map, rng);
+  ViewpointOptimizer optimizer(optimizerOptions(ViewpointMode::kExp2d));
+  optimizer.prepare(map.tree, map.grid);
+  std::vector<Eigen::Isometry3d> poses;
+  for (int t = 0; t < 4; ++t) {
+    const Eigen::Isometry3d X = randomPose(optimizer.viewpoints(), rng, false);
+    poses.push_back(planarPose(X.translation().x(), X.translation().y(), t * M_PI / 4));
+  }
+  // The mean of both branches is what central differences measure, to O(h^2); either
+  // branch alone is off by ~5e-4 on this map.
+  EXPECT_LT(gradientError(optimizer, poses), 1e-6);
+}
+
 TEST(ViewpointObjective, OverlapPenaltyOfPosesCloserThanTwiceDeltaQ) {
   TestMap map;
   map.explore(-6.0, -4.0, 6.0, 4.0, 3);

@@ -11,14 +11,12 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <random>
 #include <vector>
 
-#include "semantic_octomap/labelled_cloud_integrator.h"
 #include "ssmi_planner/semantic_information.h"
 #include "ssmi_planner/sensor_pattern.h"
 #include "ssmi_planner/trajectory_information.h"
-#include "tools/synthetic_scene.h"
+#include "street_drive.h"
 
 namespace {
 
@@ -26,40 +24,9 @@ using namespace roam;
 using namespace roam::synthetic;
 
 constexpr int kFrames = 20;
-constexpr double kMaxRange = 10.0;
+constexpr double kMaxRange = StreetDrive::kMaxRange;
 
 double now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
-
-std::unique_ptr<SemanticOcTree> buildMap(double resolution) {
-  SemanticOcTreeOptions options;
-  options.resolution = resolution;
-  options.palette = street::palette();
-  auto tree = std::make_unique<SemanticOcTree>(options);
-  const Scene scene = street::makeScene();
-  const Intrinsics camera = street::camera();
-  RenderOptions render_options;
-  render_options.max_range = kMaxRange;
-  render_options.noise.range_sigma = 0.1;
-  render_options.noise.mislabel_rate = 0.05;
-  render_options.noise.classes = street::classIds();
-  std::mt19937 rng(11);
-  LabelledCloudIntegrator integrator(InsertionOptions{InsertionMode::kFast, kMaxRange});
-  for (int i = 0; i < kFrames; ++i) {
-    const CameraPose pose = CameraPose::fromYawPitch(point3d(0.5f * i, 0.0f, 1.5f), 0.4 * std::sin(0.7 * i));
-    const Rendering image = render(scene, camera, pose, render_options, rng);
-    LabelledCloud cloud;
-    for (int v = 0; v < camera.height; ++v)
-      for (int u = 0; u < camera.width; ++u) {
-        const size_t k = image.index(u, v);
-        // No return within range: a free ray to the max range (class 0).
-        const bool returned = image.range[k] > 0.0f;
-        cloud.push_back(pose.position + pose.pixelRay(camera, u, v) * (returned ? image.range[k] : kMaxRange),
-                        returned ? image.labels[k] : kFreeClassId);
-      }
-    integrator.integrate(*tree, cloud, pose.position);
-  }
-  return tree;
-}
 
 SrleRay elementByElement(const SrleRay& ray) {
   SrleRay expanded;
@@ -118,9 +85,10 @@ Figures measure(const SemanticOcTree& tree) {
 int main() {
   bool all_met = true;
   for (double resolution : {0.2, 0.1}) {
-    const auto tree = buildMap(resolution);
-    const Figures f = measure(*tree);
-    std::printf("leaves_%.1f: %zu\n", resolution, tree->getNumLeafNodes());
+    StreetDrive drive(resolution);
+    while (drive.frames() < kFrames) drive.next();
+    const Figures f = measure(drive.tree());
+    std::printf("leaves_%.1f: %zu\n", resolution, drive.tree().getNumLeafNodes());
     std::printf("q_over_n_%.1f: %.4f\nsrle_speedup_%.1f: %.2f\npose_ms_%.1f: %.2f\nnats_per_pose_%.1f: %.3f\n", resolution,
                 f.q_over_n, resolution, f.srle_speedup, resolution, f.pose_ms, resolution, f.nats_per_pose);
     const bool q_ok = resolution != 0.2 || f.q_over_n <= 0.2, speed_ok = f.srle_speedup >= 5.0, pose_ok = f.pose_ms <= 5.0;
