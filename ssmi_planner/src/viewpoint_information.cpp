@@ -103,7 +103,6 @@ double ViewpointInformation::rayValue(const SrleRay& ray) const {
 }
 
 double ViewpointInformation::lookUp(int x, int y, int r) {
-  if (!viewpoints_) throw std::logic_error("ViewpointInformation: information() outside a planning step");
   std::vector<float>& entry = cache_[cellKey(viewpoints_->worldX(x), viewpoints_->worldY(y))];
   if (entry.empty()) entry.assign(num_orientations_, kNotComputed);
   if (std::isnan(entry[r])) {

@@ -22,8 +22,8 @@ struct PlanarRay {
 /// plane): for every cell of the projected grid, the multi-class log-odds of one voxel
 /// of its z band — the one most likely occupied among those that are not traversable
 /// ground — so that a planar ray meets an obstacle where the projected map has one.
-/// Columns with nothing known in the band, and space beyond the grid, carry the
-/// prior h_0. Holds pointers into the tree: valid while the tree is unchanged.
+/// Columns where nothing but ground is known in the band, and space beyond the grid,
+/// carry the prior h_0. Holds pointers into the tree: valid while the tree is unchanged.
 class PlanarSemanticMap {
  public:
   PlanarSemanticMap(const SemanticOcTree& tree, const OccupancyGrid2D& grid, const GridProjectionOptions& band);

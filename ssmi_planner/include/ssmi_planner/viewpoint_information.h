@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -70,7 +71,9 @@ class ViewpointInformation {
   void beginStep(const SemanticOcTree& tree, const OccupancyGrid2D& grid, const ViewpointGrid& viewpoints);
 
   /// [nats] of viewpoint (x, y, r) of the current step's grid (x, y inside it).
+  /// Throws std::logic_error outside a planning step.
   double information(int x, int y, int r) {
+    if (!viewpoints_) throw std::logic_error("ViewpointInformation: information() outside a planning step");
     float& value = step_[(static_cast<size_t>(y) * step_width_ + x) * num_orientations_ + r];
     if (std::isnan(value)) value = lookUp(x, y, r);
     return value;

@@ -44,7 +44,7 @@ struct ViewpointOptimization {
 ///
 /// Use: construct once (keeps the precomputed rays and the per-viewpoint information
 /// cache across planning steps); report map changes with invalidate(); per planning
-/// step optimize(tree, grid, resamplePath(frontier_path, T)).
+/// step optimize(tree, grid, resamplePath(frontier_path, T)). Not thread-safe.
 class ViewpointOptimizer {
  public:
   /// Throws std::invalid_argument for bad options.

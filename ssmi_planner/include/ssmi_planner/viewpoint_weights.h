@@ -39,7 +39,8 @@ struct WeightedViewpoint {
 /// The weights (5.13)-(5.14) that interpolate viewpoint values at a pose:
 /// delta = (pi / xi_max) sqrt(xi^T Gamma xi), xi = log(X^-1 V)^v, and
 /// alpha_V = upsilon(delta)(1 + cos delta) / sum_U upsilon(delta_U)(1 + cos delta_U),
-/// upsilon = 1 for delta <= pi. At delta = pi both 1 + cos and its derivative vanish,
+/// upsilon = 1 for delta <= pi (Gamma inside the root, as in Ch. 6's pose distance;
+/// the printed (5.14) lost it). At delta = pi both 1 + cos and its derivative vanish,
 /// so alpha is differentiable where viewpoints enter or leave the neighbourhood.
 ///
 /// Gradient (App. E's chain rule, with the derivative of the log done right): for a
