@@ -41,6 +41,46 @@ target_link_libraries(bench_information roam_ssmi_planner roam_synthetic_scene)
 set_target_properties(bench_information PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
 install(TARGETS bench_information RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
+# The SE(3) viewpoint optimiser of Ch. 5 (ROS-free): Lie-group algebra (Sec. 2.4),
+# the viewpoint grid with cached information, free distance, weights (5.13)-(5.14),
+# the objective (5.12) with its gradient (5.15), and Alg. 4.
+add_library(roam_viewpoint_optimizer
+  src/se3.cpp
+  src/free_distance.cpp
+  src/planar_semantic_map.cpp
+  src/viewpoint_grid.cpp
+  src/viewpoint_information.cpp
+  src/viewpoint_weights.cpp
+  src/viewpoint_objective.cpp
+  src/initial_trajectory.cpp
+  src/viewpoint_optimizer.cpp
+)
+target_link_libraries(roam_viewpoint_optimizer PUBLIC roam_ssmi_planner PRIVATE ${OpenCV_LIBS})
+target_include_directories(roam_viewpoint_optimizer PRIVATE ${OpenCV_INCLUDE_DIRS})
+install(TARGETS roam_viewpoint_optimizer
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  catkin_add_gtest(test_se3 test/test_se3.cpp)
+  catkin_add_gtest(test_viewpoint_information test/test_viewpoint_information.cpp)
+  catkin_add_gtest(test_viewpoint_optimizer test/test_viewpoint_optimizer.cpp)
+  foreach(t test_se3 test_viewpoint_information test_viewpoint_optimizer)
+    target_link_libraries(${t} roam_viewpoint_optimizer GTest::gtest_main)
+  endforeach()
+endif()
+
+# The street drive both planner benchmarks map (tools/street_drive.h).
+add_library(roam_street_drive STATIC tools/street_drive.cpp)
+target_link_libraries(roam_street_drive PUBLIC roam_synthetic_scene Eigen3::Eigen)
+target_link_libraries(bench_information roam_street_drive)
+
+# Alg. 4 on the street drive: rosrun roam bench_viewpoints
+add_executable(bench_viewpoints tools/bench_viewpoints.cpp)
+target_link_libraries(bench_viewpoints roam_viewpoint_optimizer roam_street_drive)
+set_target_properties(bench_viewpoints PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
+install(TARGETS bench_viewpoints RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+
 # --- ROS: parameter readers and message conversions, the nodelets roam/SsmiPlanner and
 # roam/PathFollower (nodelet_plugins.xml; launch/explore.launch) ---
 add_library(roam_ssmi_planner_ros
