@@ -29,7 +29,7 @@ ssmi_planner:                   # roam/SsmiPlanner: Alg. 3 on the robot's semant
 
 path_follower:                  # roam/PathFollower: pure pursuit along planned_path
   rate: 20.0                    # [Hz] control loop
-  lookahead: 0.6                # [m]
+  lookahead: 0.4                # [m] corners are cut by about 0.3 x lookahead
   max_linear_speed: 0.5         # [m/s]
   max_angular_speed: 1.0        # [rad/s]
   rotate_in_place_angle: 0.8    # [rad] a lookahead point farther off the heading: turn on the spot first
@@ -39,5 +39,8 @@ path_follower:                  # roam/PathFollower: pure pursuit along planned_
   goal_tolerance: 0.25          # [m]
   yaw_tolerance: 0.1            # [rad]
   robot_radius: 0.5             # [m] inflation for blocked checks and local A*
+  # footprint_radius:           # [m] the base's own radius; default robot_radius - 0.1
+  safety_horizon: 0.6           # [s] each command must keep the footprint clear this long
   check_distance: 3.0           # [m] of path ahead checked against every new projected_map
   pose_timeout: 0.5             # [s] an older pose (tf) stops the robot
+  stall_timeout: 2.0            # [s] driven forward without moving 5 cm for this long: stop, BLOCKED

@@ -12,6 +12,7 @@ add_library(roam_ssmi_planner
   src/exploration_supervisor.cpp
   src/pure_pursuit.cpp
   src/robot_trail.cpp
+  src/motion_check.cpp
 )
 target_include_directories(roam_ssmi_planner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 find_package(Eigen3 REQUIRED)
@@ -29,8 +30,9 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_exploration test/test_exploration.cpp)
   catkin_add_gtest(test_exploration_supervisor test/test_exploration_supervisor.cpp)
   catkin_add_gtest(test_pure_pursuit test/test_pure_pursuit.cpp)
+  catkin_add_gtest(test_motion_check test/test_motion_check.cpp)
   foreach(t test_semantic_information test_trajectory_information test_exploration test_exploration_supervisor
-            test_pure_pursuit)
+            test_pure_pursuit test_motion_check)
     target_link_libraries(${t} roam_ssmi_planner GTest::gtest_main)
   endforeach()
 endif()

@@ -64,7 +64,7 @@ using roam::test::waitFor;
 const std::string kCsvHeader =
     "stamp,robot_id,map_version,resolution,volume_coverage,ground_coverage,normalised_entropy,"
     "observable_voxels,known_voxels,surface_voxels,ground_columns,covered_columns,evaluation_ms,"
-    "class_id,class_name,true_positives,predicted,actual,precision,recall";
+    "class_id,class_name,true_positives,predicted,actual,precision,recall,recalled";
 
 std::vector<std::string> lines(const std::string& path) {
   std::ifstream in(path);
@@ -336,7 +336,7 @@ TEST(GroundTruthMetrics, FinalEvaluationIsEvaluateMapOfTheFinalMapInTheSameWorld
   EXPECT_DOUBLE_EQ(m.normalised_entropy, expected.normalised_entropy);
   ASSERT_EQ(m.class_ids.size(), expected.classes.size());
   for (const auto* array_size : {&m.precision, &m.recall}) EXPECT_EQ(array_size->size(), m.class_ids.size());
-  for (const auto* array_size : {&m.true_positives, &m.predicted, &m.actual})
+  for (const auto* array_size : {&m.true_positives, &m.predicted, &m.actual, &m.recalled})
     EXPECT_EQ(array_size->size(), m.class_ids.size());
   for (size_t i = 0; i < expected.classes.size() && i < m.actual.size(); ++i) {
     const roam::sim::ClassScores& c = expected.classes[i];
@@ -344,6 +344,7 @@ TEST(GroundTruthMetrics, FinalEvaluationIsEvaluateMapOfTheFinalMapInTheSameWorld
     EXPECT_EQ(m.true_positives[i], c.true_positives) << "class " << c.class_id;
     EXPECT_EQ(m.predicted[i], c.predicted) << "class " << c.class_id;
     EXPECT_EQ(m.actual[i], c.actual) << "class " << c.class_id;
+    EXPECT_EQ(m.recalled[i], c.recalled) << "class " << c.class_id;
     EXPECT_DOUBLE_EQ(m.precision[i], c.precision()) << "class " << c.class_id;
     EXPECT_DOUBLE_EQ(m.recall[i], c.recall()) << "class " << c.class_id;
   }
@@ -363,18 +364,16 @@ TEST(GroundTruthMetrics, FloorAndWallsArePredictedWithHighPrecision) {
               static_cast<unsigned long long>(m->covered_columns), static_cast<unsigned long long>(m->ground_columns),
               m->normalised_entropy, m->evaluation_ms);
   RecordProperty("evaluation_ms", std::to_string(m->evaluation_ms));
-  // Measured on this bag: floor precision 0.547, wall 0.508 (recall 0.086, 0.406);
-  // volume coverage 0.214, ground coverage 0.272. The office's floor, walls and ceiling
-  // lie on faces of the 0.2 m voxels, so the range noise puts about half of a surface's
-  // hits into the free voxel in front of it: a precision near 0.5 is what a correct map
-  // scores here; a wrong pose or label gives close to 0.
+  // Measured on this bag (class tolerance 1 voxel, the node's default): floor precision
+  // 0.997, wall 0.972 (recall 0.210, 0.470); volume coverage 0.214, ground coverage
+  // 0.272. A wrong pose or label gives close to 0.
   const int floor = classIndex(*m, office::kFloor), wall = classIndex(*m, office::kWall);
   ASSERT_GE(floor, 0);
   ASSERT_GE(wall, 0);
-  EXPECT_GE(m->precision[floor], 0.45);
-  EXPECT_GE(m->precision[wall], 0.45);
-  EXPECT_GE(m->recall[floor], 0.06);
-  EXPECT_GE(m->recall[wall], 0.3);
+  EXPECT_GE(m->precision[floor], 0.9);
+  EXPECT_GE(m->precision[wall], 0.9);
+  EXPECT_GE(m->recall[floor], 0.15);
+  EXPECT_GE(m->recall[wall], 0.35);
   // The drive (a 1 m square at the corridor crossing of a 20 m office) sees the
   // corridors, not the rooms: about a fifth of the observable volume.
   EXPECT_GT(m->volume_coverage, 0.15);
@@ -418,7 +417,7 @@ TEST(GroundTruthMetrics, WriteCsvHasTheHeaderAndARowPerEvaluationAndClass) {
   size_t matched = 0;
   for (size_t r = 1; r < rows.size(); ++r) {
     const std::vector<std::string> f = fields(rows[r]);
-    ASSERT_EQ(f.size(), 20u) << rows[r];
+    ASSERT_EQ(f.size(), 21u) << rows[r];
     EXPECT_EQ(f[1], "robot1");
     if (std::stoull(f[2]) != final_metrics->map_version) continue;
     const int i = classIndex(*final_metrics, static_cast<uint16_t>(std::stoi(f[13])));
@@ -428,6 +427,7 @@ TEST(GroundTruthMetrics, WriteCsvHasTheHeaderAndARowPerEvaluationAndClass) {
     EXPECT_EQ(std::stoull(f[15]), final_metrics->true_positives[i]);
     EXPECT_EQ(std::stoull(f[16]), final_metrics->predicted[i]);
     EXPECT_EQ(std::stoull(f[17]), final_metrics->actual[i]);
+    EXPECT_EQ(std::stoull(f[20]), final_metrics->recalled[i]);
     EXPECT_NEAR(std::stod(f[18]), final_metrics->precision[i], 1e-8);
     ++matched;
   }

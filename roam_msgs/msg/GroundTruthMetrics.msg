@@ -24,12 +24,14 @@ uint64 ground_columns
 uint64 covered_columns
 # Wall time to decode and evaluate the map [ms].
 float64 evaluation_ms
-# Per class id (sorted), over the surface voxels, of the most likely class of occupied
-# voxels: precision = true_positives / predicted, recall = true_positives / actual (0
-# when the denominator is 0). All six arrays have the same length.
+# Per class id (sorted), of the most likely class of occupied voxels, within the
+# evaluation's class tolerance (roam_sim/ground_truth_metrics.h): precision =
+# true_positives / predicted, recall = recalled / actual (0 when the denominator is 0).
+# All seven arrays have the same length.
 uint16[] class_ids
 float64[] precision
 float64[] recall
 uint64[] true_positives
 uint64[] predicted
 uint64[] actual
+uint64[] recalled

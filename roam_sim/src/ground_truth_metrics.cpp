@@ -33,6 +33,9 @@ MapMetrics evaluateMap(const SemanticOcTree& map, const World& world, const Metr
     throw std::invalid_argument("evaluateMap: the box and ground_max_z must be finite");
   if ((lo.array() > hi.array()).any()) throw std::invalid_argument("evaluateMap: min_corner > max_corner");
   if (options.ground_max_z < 0) throw std::invalid_argument("evaluateMap: ground_max_z < 0");
+  if (options.class_tolerance != 0 && options.class_tolerance != 1)
+    throw std::invalid_argument("evaluateMap: class_tolerance must be 0 or 1");
+  const bool tolerant = options.class_tolerance == 1;
 
   const double res = map.getResolution();
   const double eps = kEps * std::max(1.0, res);
@@ -76,7 +79,12 @@ MapMetrics evaluateMap(const SemanticOcTree& map, const World& world, const Metr
   std::vector<uint8_t> column_observable(static_cast<std::size_t>(nx) * ny, 0);
   std::vector<uint8_t> column_known(column_observable.size(), 0);
   struct Counts {
-    std::size_t tp = 0, predicted = 0, actual = 0;
+    std::size_t tp = 0, predicted = 0, actual = 0, recalled = 0;
+  };
+  // The most likely class the map holds occupied at a key; 0 for free or unknown.
+  const auto predictedAt = [&map](const octomap::OcTreeKey& key) -> uint16_t {
+    const SemanticOcTreeNode* node = map.search(key);
+    return node && map.isNodeOccupied(node) ? node->semantics().mostLikelyClass() : 0;
   };
   std::map<uint16_t, Counts> counts;
 
@@ -103,17 +111,30 @@ MapMetrics evaluateMap(const SemanticOcTree& map, const World& world, const Metr
         }
         if (!observable) continue;
         ++m.observable_voxels;
+        const uint16_t predicted = node && map.isNodeOccupied(node) ? node->semantics().mostLikelyClass() : 0;
         if (surface) {
           ++m.surface_voxels;
-          ++counts[world_class].actual;
+          Counts& n = counts[world_class];
+          ++n.actual;
+          bool found = predicted == world_class;
+          for (int a = 0; tolerant && !found && a < 3; ++a)
+            for (int step : {-1, 1}) {
+              octomap::OcTreeKey neighbour = key;
+              neighbour[a] = static_cast<octomap::key_type>(neighbour[a] + step);
+              if (predictedAt(neighbour) == world_class) found = true;
+            }
+          n.recalled += found;
         }
         if (!node) continue;
         ++m.known_voxels;
-        if (!map.isNodeOccupied(node)) continue;
-        const uint16_t predicted = node->semantics().mostLikelyClass();
         if (predicted == 0) continue;
-        ++counts[predicted].predicted;
-        if (surface && predicted == world_class) ++counts[predicted].tp;
+        Counts& n = counts[predicted];
+        ++n.predicted;
+        const bool right = (surface && predicted == world_class) ||
+                           (tolerant && (here[c] == predicted || here[c - 1] == predicted || here[c + 1] == predicted ||
+                                         here[c - px] == predicted || here[c + px] == predicted ||
+                                         below[c] == predicted || above[c] == predicted));
+        n.tp += right;
       }
     }
     std::swap(below, here);
@@ -133,6 +154,7 @@ MapMetrics evaluateMap(const SemanticOcTree& map, const World& world, const Metr
     s.true_positives = n.tp;
     s.predicted = n.predicted;
     s.actual = n.actual;
+    s.recalled = n.recalled;
     m.classes.push_back(s);
   }
   return m;

@@ -27,7 +27,7 @@ std::string field(const std::string& text) {
 std::string metricsCsvHeader() {
   return "stamp,robot_id,map_version,resolution,volume_coverage,ground_coverage,normalised_entropy,"
          "observable_voxels,known_voxels,surface_voxels,ground_columns,covered_columns,evaluation_ms,"
-         "class_id,class_name,true_positives,predicted,actual,precision,recall\n";
+         "class_id,class_name,true_positives,predicted,actual,precision,recall,recalled\n";
 }
 
 std::string metricsCsvRows(const MetricsRecord& r, const ClassPalette& palette) {
@@ -39,13 +39,13 @@ std::string metricsCsvRows(const MetricsRecord& r, const ClassPalette& palette) 
                                  std::to_string(m.known_voxels) + "," + std::to_string(m.surface_voxels) + "," +
                                  std::to_string(m.ground_columns) + "," + std::to_string(m.covered_columns) + "," +
                                  number(r.evaluation_ms, "%.3f") + ",";
-  if (m.classes.empty()) return map_fields + ",,,,,,\n";
+  if (m.classes.empty()) return map_fields + ",,,,,,,\n";
   std::string rows;
   for (const ClassScores& c : m.classes) {
     const int index = palette.indexOf(c.class_id);
     rows += map_fields + std::to_string(c.class_id) + "," + (index >= 0 ? field(palette.at(index).name) : "") + "," +
             std::to_string(c.true_positives) + "," + std::to_string(c.predicted) + "," + std::to_string(c.actual) +
-            "," + number(c.precision()) + "," + number(c.recall()) + "\n";
+            "," + number(c.precision()) + "," + number(c.recall()) + "," + std::to_string(c.recalled) + "\n";
   }
   return rows;
 }

@@ -54,6 +54,7 @@ class GroundTruthMetricsTest : public ::testing::Test {
     options.min_corner = Eigen::Vector3d(-0.4, -0.4, -0.4);
     options.max_corner = Eigen::Vector3d(2.4, 2.4, 1.6);
     options.ground_max_z = 0.3;  // band: centres z = -0.3 and -0.1
+    options.class_tolerance = 0;  // the strict definitions; ClassToleranceOfOneVoxel checks 1
     for (int k = 0; k < 10; ++k)
       for (int j = 0; j < 14; ++j)
         for (int i = 0; i < 14; ++i) {
@@ -263,6 +264,46 @@ TEST_F(GroundTruthMetricsTest, WrongClassesLowerPrecision) {
   EXPECT_DOUBLE_EQ(box->precision(), 52.0 / 95.0);
   EXPECT_DOUBLE_EQ(box->recall(), 1.0);
   EXPECT_DOUBLE_EQ(m.scoresOf(kCeiling)->precision(), 1.0);
+}
+
+TEST_F(GroundTruthMetricsTest, ClassToleranceOfOneVoxel) {
+  // The floor is mapped one voxel too high (in the free voxels above its surface), the
+  // box correctly, and one free voxel in the middle of the room as an occupied box voxel.
+  const Eigen::Vector3d phantom(0.1, 1.9, 1.1);
+  ASSERT_EQ(room.classAt(phantom), 0);
+  const auto floor_surface = [](const GridVoxel& v) { return v.surface && v.world_class == kFloor; };
+  std::vector<VoxelObservation> raised;
+  for (const GridVoxel& v : grid)
+    if (floor_surface(v) && room.classAt(v.centre + Eigen::Vector3d(0, 0, kRes)) == 0)
+      raised.push_back({mortonCode(map.coordToKey(v.centre.x(), v.centre.y(), v.centre.z() + kRes)), kFloor, false, {}});
+  map.integrateObservations(raised);
+  observe([&](const GridVoxel& v) {
+    if (v.surface && v.world_class == kBox) return static_cast<int>(kBox);
+    return (v.centre - phantom).norm() < 1e-6 ? static_cast<int>(kBox) : -1;
+  });
+  const std::size_t box_surface = countIf([](const GridVoxel& v) { return v.surface && v.world_class == kBox; });
+  const MapMetrics strict = evaluate();
+  EXPECT_EQ(strict.scoresOf(kFloor)->true_positives, 0u);
+  EXPECT_EQ(strict.scoresOf(kFloor)->recalled, 0u);
+  EXPECT_EQ(strict.scoresOf(kBox)->true_positives, box_surface);
+  EXPECT_EQ(strict.scoresOf(kBox)->recalled, box_surface);
+
+  options.class_tolerance = 1;
+  const MapMetrics tolerant = evaluate();
+  const ClassScores* floor = tolerant.scoresOf(kFloor);
+  const ClassScores* box = tolerant.scoresOf(kBox);
+  ASSERT_TRUE(floor && box);
+  EXPECT_EQ(floor->predicted, raised.size());
+  EXPECT_EQ(floor->true_positives, raised.size());  // every raised voxel sits on the floor
+  EXPECT_DOUBLE_EQ(floor->precision(), 1.0);
+  // Floor voxels under the box are not surface; every other floor voxel has its raised twin.
+  EXPECT_EQ(floor->recalled, raised.size());
+  EXPECT_EQ(floor->actual, raised.size());
+  // The phantom is farther than a voxel from any box: still wrong.
+  EXPECT_EQ(box->predicted, box_surface + 1);
+  EXPECT_EQ(box->true_positives, box_surface);
+  options.class_tolerance = 2;
+  EXPECT_THROW(evaluate(), std::invalid_argument);
 }
 
 TEST_F(GroundTruthMetricsTest, KnowingTheFloorOfHalfTheRoomGivesHalfGroundCoverage) {

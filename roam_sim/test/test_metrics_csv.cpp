@@ -36,6 +36,7 @@ MetricsRecord record(uint64_t version) {
   floor.true_positives = 3;
   floor.predicted = 4;
   floor.actual = 6;
+  floor.recalled = 3;
   ClassScores unknown;  // an id the palette lacks
   unknown.class_id = 9;
   unknown.predicted = 2;
@@ -60,22 +61,22 @@ TEST(MetricsCsv, HeaderNamesTheColumns) {
   EXPECT_EQ(metricsCsvHeader(),
             "stamp,robot_id,map_version,resolution,volume_coverage,ground_coverage,normalised_entropy,"
             "observable_voxels,known_voxels,surface_voxels,ground_columns,covered_columns,evaluation_ms,"
-            "class_id,class_name,true_positives,predicted,actual,precision,recall\n");
+            "class_id,class_name,true_positives,predicted,actual,precision,recall,recalled\n");
 }
 
 TEST(MetricsCsv, OneRowPerClassWithTheMapsFieldsRepeated) {
   EXPECT_EQ(metricsCsvRows(record(7), palette()),
-            kMapFields + "1,floor,3,4,6,0.75,0.5\n" + kMapFields + "9,,0,2,0,0,0\n");
+            kMapFields + "1,floor,3,4,6,0.75,0.5,3\n" + kMapFields + "9,,0,2,0,0,0,0\n");
   MetricsRecord none = record(7);
   none.metrics.classes.clear();
-  EXPECT_EQ(metricsCsvRows(none, palette()), kMapFields + ",,,,,,\n");
+  EXPECT_EQ(metricsCsvRows(none, palette()), kMapFields + ",,,,,,,\n");
 }
 
 TEST(MetricsCsv, FieldsWithCommasOrQuotesAreQuoted) {
   MetricsRecord r = record(7);
   r.metrics.classes.resize(1);
   r.metrics.classes[0].class_id = 2;
-  EXPECT_EQ(metricsCsvRows(r, palette()), kMapFields + "2,\"wall, painted\",3,4,6,0.75,0.5\n");
+  EXPECT_EQ(metricsCsvRows(r, palette()), kMapFields + "2,\"wall, painted\",3,4,6,0.75,0.5,3\n");
   r.robot_id = "say \"hi\"";
   EXPECT_NE(metricsCsvRows(r, palette()).find(",\"say \"\"hi\"\"\","), std::string::npos);
 }

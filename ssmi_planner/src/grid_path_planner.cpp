@@ -57,7 +57,7 @@ std::vector<uint8_t> GridPathPlanner::reachableFrom(const Eigen::Vector2i& start
     for (int dy = -1; dy <= 1; ++dy)
       for (int dx = -1; dx <= 1; ++dx) {
         const Eigen::Vector2i n(c.x() + dx, c.y() + dy);
-        if (!traversable(n)) continue;
+        if (!mayStep(c, n)) continue;
         uint8_t& r = reached[static_cast<size_t>(n.y()) * w + n.x()];
         if (!r) {
           r = 1;
@@ -66,6 +66,12 @@ std::vector<uint8_t> GridPathPlanner::reachableFrom(const Eigen::Vector2i& start
       }
   }
   return reached;
+}
+
+bool GridPathPlanner::mayStep(const Eigen::Vector2i& from, const Eigen::Vector2i& to) const {
+  if (traversable(to)) return true;
+  const bool inside = to.x() >= 0 && to.y() >= 0 && to.x() < grid_.width && to.y() < grid_.height;
+  return inside && !traversable(from) && grid_.at(to.x(), to.y()) == OccupancyGrid2D::kFree;
 }
 
 bool GridPathPlanner::traversable(const Eigen::Vector2i& c) const {
@@ -106,9 +112,10 @@ std::vector<Eigen::Vector2i> GridPathPlanner::plan(const Eigen::Vector2i& start,
       for (int dx = -1; dx <= 1; ++dx) {
         if (!dx && !dy) continue;
         const Eigen::Vector2i n(c.x() + dx, c.y() + dy);
-        if (!inside(n) || (!traversable(n) && index(n) != target)) continue;
+        if (!inside(n) || (!mayStep(c, n) && index(n) != target)) continue;
         // Never below the step's length, so the octile heuristic stays admissible.
-        const double step = ((dx && dy) ? std::sqrt(2.0) : 1.0) * (1.0 + penalty_[index(n)]);
+        const double escape = traversable(n) || index(n) == target ? 1.0 : kEscapeCostFactor;
+        const double step = ((dx && dy) ? std::sqrt(2.0) : 1.0) * (1.0 + penalty_[index(n)]) * escape;
         if (cost[current] + step < cost[index(n)]) {
           cost[index(n)] = cost[current] + step;
           parent[index(n)] = static_cast<int64_t>(current);

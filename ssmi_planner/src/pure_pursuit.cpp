@@ -62,7 +62,7 @@ PurePursuitCommand PurePursuit::turnStep(const PlanarPose& robot) {
   return command;
 }
 
-PurePursuitCommand PurePursuit::step(const PlanarPose& robot) {
+PurePursuitCommand PurePursuit::step(const PlanarPose& robot, double lookahead) {
   if (path_.empty()) return PurePursuitCommand{0.0, 0.0, true, 0.0};
   if (turn_on_spot_) return turnStep(robot);
 
@@ -75,7 +75,7 @@ PurePursuitCommand PurePursuit::step(const PlanarPose& robot) {
   }
   // Progress: the nearest pose at or after the current one, searched a little ahead
   // only, so a path that passes near itself is not short-cut.
-  const double window = 2.0 * options_.lookahead;
+  const double window = 2.0 * options_.lookahead;  // the progress search, not the steering
   std::size_t best = progress_;
   double travelled = 0.0;
   for (std::size_t i = progress_ + 1; i < path_.size() && travelled <= window; ++i) {
@@ -84,7 +84,7 @@ PurePursuitCommand PurePursuit::step(const PlanarPose& robot) {
   }
   progress_ = best;
   std::size_t target = progress_;
-  while (target + 1 < path_.size() && distance(robot, path_[target]) < options_.lookahead) ++target;
+  while (target + 1 < path_.size() && distance(robot, path_[target]) < lookahead) ++target;
 
   const double dx = path_[target].x - robot.x, dy = path_[target].y - robot.y;
   const double alpha = wrapAngle(std::atan2(dy, dx) - robot.yaw);

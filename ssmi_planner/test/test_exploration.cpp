@@ -77,6 +77,35 @@ TEST(GridPathPlanner, ShortestPathsAroundInflatedObstacles) {
   EXPECT_TRUE(GridPathPlanner(g, options).plan({2, 10}, {15, 5}).empty());  // goal in the wall
 }
 
+TEST(GridPathPlanner, ARobotInsideTheInflationCanLeaveIt) {
+  // A wall along y = 0; the robot (0.5 m = 2.5 cells) stands next to it, so its cell
+  // and the next ones out are inside the inflation.
+  OccupancyGrid2D g = grid(40, 20, OccupancyGrid2D::kFree);
+  setRect(g, 0, 0, 40, 1, OccupancyGrid2D::kOccupied);
+  GridPathOptions options;
+  options.robot_radius = 0.5;
+  const GridPathPlanner planner(g, options);
+  ASSERT_FALSE(planner.traversable({5, 1}));
+  ASSERT_FALSE(planner.traversable({5, 2}));
+  ASSERT_TRUE(planner.traversable({5, 3}));
+  const auto path = planner.plan({5, 1}, {30, 10});
+  ASSERT_FALSE(path.empty());
+  // Out of the inflation first, then never back in.
+  size_t first_clear = 0;
+  while (first_clear < path.size() && !planner.traversable(path[first_clear])) ++first_clear;
+  ASSERT_LT(first_clear, path.size());
+  EXPECT_LE(first_clear, 2u);  // straight out: y = 1 -> 2 -> 3 (3 cells from the wall)
+  for (size_t i = first_clear; i < path.size(); ++i) EXPECT_TRUE(planner.traversable(path[i])) << i;
+  const std::vector<uint8_t> reachable = planner.reachableFrom({5, 1});
+  EXPECT_TRUE(reachable[10 * 40 + 30]);
+  EXPECT_FALSE(reachable[0 * 40 + 30]);  // the wall
+  // From clear space, the inflation is never entered: a goal inside it is reachable only
+  // as the last step.
+  const auto in = planner.plan({20, 10}, {20, 2});
+  ASSERT_FALSE(in.empty());
+  for (size_t i = 0; i + 1 < in.size(); ++i) EXPECT_TRUE(planner.traversable(in[i])) << i;
+}
+
 TEST(GridPathPlanner, KeepsClearOfObstaclesWhereItCan) {
   // A 4 m wide hall (y = 1..20) along a wall at y = 0; start and goal 0.4 m from the wall.
   OccupancyGrid2D g = grid(60, 22, OccupancyGrid2D::kFree);

@@ -71,8 +71,8 @@ TEST(PurePursuit, FollowsAnLShapedPathToItsEnd) {
   const DriveResult run = drive(follower, {0, 0, 0});
   ASSERT_TRUE(run.reached);
   EXPECT_LE(std::hypot(run.end.x - 4, run.end.y - 3), options.goal_tolerance + 1e-9);
-  // Cutting the corner is bounded by the lookahead.
-  EXPECT_LT(run.max_deviation, options.lookahead);
+  // Corners are cut by about 0.3 lookahead (pure pursuit steers at a point ahead).
+  EXPECT_LT(run.max_deviation, 0.35 * options.lookahead);
   // Near the max speed most of the way: about path length / speed, with slack for the ramp.
   EXPECT_LT(run.steps * 0.02, 7.0 / options.max_linear_speed * 1.6);
   EXPECT_EQ(follower.progress(), follower.path().size() - 1);

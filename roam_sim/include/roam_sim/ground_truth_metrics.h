@@ -25,18 +25,24 @@ struct MetricsOptions {
   Eigen::Vector3d max_corner = Eigen::Vector3d::Zero();
   /// The ground band of a column is [min_corner.z, min_corner.z + ground_max_z] [m].
   double ground_max_z = 0.3;
+  /// How far [voxels, 0 or 1] a class may be from where the map puts it and still count
+  /// (see MapMetrics::classes). 1: a surface that lies on a voxel face (the office's
+  /// floor and walls at 0.2 m) is hit in the voxels on both sides of it, depending on the
+  /// range noise, and either is right; 0: strictly the voxel whose centre is solid.
+  int class_tolerance = 1;
 };
 
 /// Scores of one class id over the surface voxels.
 struct ClassScores {
   uint16_t class_id = 0;
-  std::size_t true_positives = 0;  ///< predicted and actual
+  std::size_t true_positives = 0;  ///< predicted voxels where the world holds this class
   std::size_t predicted = 0;       ///< known voxels the map holds occupied with this most likely class
   std::size_t actual = 0;          ///< surface voxels of this world class
+  std::size_t recalled = 0;        ///< surface voxels of this class the map predicts
   /// true_positives / predicted; 0 when nothing was predicted.
   double precision() const { return predicted ? static_cast<double>(true_positives) / predicted : 0.0; }
-  /// true_positives / actual; 0 when the class has no surface voxel.
-  double recall() const { return actual ? static_cast<double>(true_positives) / actual : 0.0; }
+  /// recalled / actual; 0 when the class has no surface voxel.
+  double recall() const { return actual ? static_cast<double>(recalled) / actual : 0.0; }
 };
 
 /// The metrics of one map. Definitions (r = the map's resolution):
@@ -57,8 +63,12 @@ struct ClassScores {
 /// - classes: for every class id that is actual or predicted somewhere, sorted by id:
 ///   actual(k) = surface voxels of world class k; predicted(k) = known voxels whose map
 ///   node is occupied (isNodeOccupied) with semantics().mostLikelyClass() == k (free
-///   observable voxels the map holds occupied count as predicted, never as true);
-///   true_positives(k) = surface voxels of world class k predicted as k.
+///   observable voxels the map holds occupied count as predicted);
+///   true_positives(k) = predicted(k) voxels where the world is solid of class k at c
+///   or, with class_tolerance 1, at one of the six neighbours c +- r;
+///   recalled(k) = surface voxels of world class k that the map predicts as k at their
+///   own key or, with class_tolerance 1, at one of the six neighbouring keys.
+///   With class_tolerance 0 true_positives and recalled are the same count.
 /// - normalised_entropy: computeStatistics(map).normalised_entropy, over the whole map
 ///   (Sec. 6.6.2), not only the box.
 struct MapMetrics {

@@ -30,7 +30,7 @@ struct MetricsRecord {
 ///   stamp, robot_id, map_version, resolution, volume_coverage, ground_coverage,
 ///   normalised_entropy, observable_voxels, known_voxels, surface_voxels,
 ///   ground_columns, covered_columns, evaluation_ms   (the map's; repeated on its rows)
-///   class_id, class_name, true_positives, predicted, actual, precision, recall
+///   class_id, class_name, true_positives, predicted, actual, precision, recall, recalled
 std::string metricsCsvHeader();
 
 /// The rows of one record: one per entry of metrics.classes, class_name from `palette`

@@ -147,6 +147,7 @@ roam::GroundTruthMetrics toMessage(const sim::MetricsRecord& r, const std_msgs::
     msg.true_positives.push_back(c.true_positives);
     msg.predicted.push_back(c.predicted);
     msg.actual.push_back(c.actual);
+    msg.recalled.push_back(c.recalled);
   }
   return msg;
 }
@@ -218,6 +219,8 @@ class GroundTruthMetricsNodelet : public nodelet::Nodelet {
     options_.ground_max_z = std::max(0.3, 0.3 - options_.min_corner.z());
     pnh.param("ground_max_z", options_.ground_max_z, options_.ground_max_z);
     if (!(options_.ground_max_z >= 0.0)) bad("ground_max_z", "must not be negative");
+    pnh.param("class_tolerance", options_.class_tolerance, options_.class_tolerance);
+    if (options_.class_tolerance != 0 && options_.class_tolerance != 1) bad("class_tolerance", "must be 0 or 1 [voxels]");
 
     std::string csv_path;
     pnh.param("csv_path", csv_path, csv_path);

@@ -24,14 +24,19 @@ struct GridPathOptions {
 /// never entered).
 class GridPathPlanner {
  public:
+  static constexpr double kEscapeCostFactor = 10.0;
+
   GridPathPlanner(const OccupancyGrid2D& grid, const GridPathOptions& options);
 
-  /// The cells from start to goal, or empty when the goal cannot be reached. The
-  /// start cell is accepted even inside the inflation (a robot that brushed a wall
-  /// must still be able to leave); the goal must be a free cell.
+  /// The cells from start to goal, or empty when the goal cannot be reached; the goal
+  /// must be a free cell. A robot standing inside the inflation (it brushed a wall, or
+  /// noise put a voxel next to it) may leave it: from a cell that is not traversable
+  /// the path may step into free cells that are not traversable either, at
+  /// kEscapeCostFactor times the cost, until it reaches a traversable cell; it never
+  /// enters the inflation from a traversable cell.
   std::vector<Eigen::Vector2i> plan(const Eigen::Vector2i& start, const Eigen::Vector2i& goal) const;
-  /// Per cell (row-major like the grid): whether plan() from `start` reaches it (the
-  /// traversable cells 8-connected to the start). Empty outside the grid.
+  /// Per cell (row-major like the grid): whether plan() from `start` reaches it (by the
+  /// same moves as plan()). Empty outside the grid.
   std::vector<uint8_t> reachableFrom(const Eigen::Vector2i& start) const;
   bool traversable(const Eigen::Vector2i& cell) const;
   /// Whether the robot standing at `cell` would touch an occupied cell (within its
@@ -45,6 +50,9 @@ class GridPathPlanner {
   std::vector<uint8_t> clear_;  ///< per cell: free with enough clearance
   std::vector<uint8_t> near_;   ///< per cell: within the robot radius of an occupied cell
   std::vector<float> penalty_;  ///< per cell: the clearance cost factor - 1 (GridPathOptions)
+
+  /// Whether a path may step from `from` to its neighbour `to` (see plan()).
+  bool mayStep(const Eigen::Vector2i& from, const Eigen::Vector2i& to) const;
 };
 
 }  // namespace roam

@@ -9,7 +9,7 @@
 namespace roam {
 
 struct PurePursuitOptions {
-  double lookahead = 0.6;              ///< [m] distance to the point steered at
+  double lookahead = 0.4;              ///< [m] distance to the point steered at (corners are cut by ~0.3 of it)
   double max_linear_speed = 0.5;       ///< [m/s]
   double max_angular_speed = 1.0;      ///< [rad/s]
   double rotate_in_place_angle = 0.8;  ///< [rad] farther off the heading, turn on the spot first
@@ -49,7 +49,10 @@ class PurePursuit {
   bool turningOnTheSpot() const { return turn_on_spot_; }
 
   /// The command for the robot at `robot`.
-  PurePursuitCommand step(const PlanarPose& robot);
+  PurePursuitCommand step(const PlanarPose& robot) { return step(robot, options_.lookahead); }
+  /// The same with another lookahead [m] (a short one tracks the path closely, e.g.
+  /// where the long one would cut a corner into an obstacle).
+  PurePursuitCommand step(const PlanarPose& robot, double lookahead);
 
  private:
   PurePursuitCommand turnStep(const PlanarPose& robot);

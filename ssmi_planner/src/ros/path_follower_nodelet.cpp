@@ -22,6 +22,7 @@
 
 #include "semantic_octomap/ros/reason_throttle.h"
 #include "ssmi_planner/grid_path_planner.h"
+#include "ssmi_planner/motion_check.h"
 #include "ssmi_planner/pure_pursuit.h"
 #include "ssmi_planner/robot_trail.h"
 #include "ssmi_planner/ros/planner_conversions.h"
@@ -31,6 +32,8 @@ namespace roam {
 
 /// Re-joining a blocked path tries at most this many of its poses (A* each).
 constexpr size_t kMaxRejoinTries = 12;
+/// [m] driving forward, the robot must get this far within ~stall_timeout.
+constexpr double kStallDistance = 0.05;
 
 class PathFollowerNodelet : public nodelet::Nodelet {
  private:
@@ -65,10 +68,15 @@ class PathFollowerNodelet : public nodelet::Nodelet {
     if (!(pose_timeout_ > 0.0)) throw std::invalid_argument("parameter ~pose_timeout: must be positive");
     pnh.param("robot_radius", grid_options_.robot_radius, grid_options_.robot_radius);
     if (!(grid_options_.robot_radius >= 0.0)) throw std::invalid_argument("parameter ~robot_radius: must not be negative");
-    double footprint = grid_options_.robot_radius;
-    pnh.param("footprint_radius", footprint, footprint);
-    trail_ = RobotTrail(footprint);
+    footprint_radius_ = grid_options_.robot_radius - 0.1;
+    pnh.param("footprint_radius", footprint_radius_, footprint_radius_);
+    if (!(footprint_radius_ >= 0.0)) throw std::invalid_argument("parameter ~footprint_radius: must not be negative");
+    trail_ = RobotTrail(footprint_radius_);
+    pnh.param("safety_horizon", safety_horizon_, safety_horizon_);
+    if (!(safety_horizon_ >= 0.0)) throw std::invalid_argument("parameter ~safety_horizon: must not be negative");
     pnh.param("check_distance", check_distance_, check_distance_);
+    pnh.param("stall_timeout", stall_timeout_, stall_timeout_);
+    if (!(stall_timeout_ > 0.0)) throw std::invalid_argument("parameter ~stall_timeout: must be positive");
     pursuit_options_ = purePursuitOptionsFromRos(pnh);
     pursuit_ = PurePursuit(pursuit_options_);
   }
@@ -109,6 +117,12 @@ class PathFollowerNodelet : public nodelet::Nodelet {
       if (log_throttle_.shouldLog("grid")) NODELET_ERROR("projected_map dropped: %s", e.what());
       return;
     }
+    // The footprint check: the base's radius plus half a cell, since an occupied cell's
+    // surface may lie half a cell closer than its centre.
+    checked_grid_ = std::make_unique<OccupancyGrid2D>(trail_.applyTo(grid_));
+    GridPathOptions footprint;
+    footprint.robot_radius = footprint_radius_ + 0.5 * grid_.resolution;
+    footprint_check_ = std::make_unique<GridPathPlanner>(*checked_grid_, footprint);
     if (state_ == roam::FollowerStatus::FOLLOWING && !pursuit_.turningOnTheSpot() && pose_) avoidNewObstacles(*pose_);
   }
 
@@ -146,12 +160,28 @@ class PathFollowerNodelet : public nodelet::Nodelet {
       if (!pose) {
         stop();
       } else {
-        const PurePursuitCommand command = pursuit_.step(*pose);
+        PurePursuitCommand command = pursuit_.step(*pose);
+        bool safe = command.reached || clearAhead(*pose, command);
+        if (!safe) {
+          // Pure pursuit would cut a corner into an obstacle: track the path closely.
+          command = pursuit_.step(*pose, grid_.resolution);
+          safe = command.reached || clearAhead(*pose, command);
+        }
         remaining = command.remaining;
-        if (command.reached) {
+        if (!safe) {
+          state_ = roam::FollowerStatus::BLOCKED;
+          stop();
+          NODELET_WARN("the way ahead along the path is not clear for the base's footprint: stopped, the path is "
+                       "blocked");
+        } else if (command.reached) {
           state_ = roam::FollowerStatus::REACHED;
           stop();
           NODELET_DEBUG("goal reached");
+        } else if (stalled(*pose, command)) {
+          state_ = roam::FollowerStatus::BLOCKED;
+          stop();
+          NODELET_WARN("the robot does not move although driven for %.1f s (it touches an obstacle the map "
+                       "does not show): stopped, the path is blocked", stall_timeout_);
         } else {
           geometry_msgs::Twist twist;
           twist.linear.x = command.linear;
@@ -174,17 +204,19 @@ class PathFollowerNodelet : public nodelet::Nodelet {
   /// Checks the path ahead against the newest grid; re-plans to the path's end around
   /// what blocks it, or stops and reports BLOCKED when no way is left.
   void avoidNewObstacles(const PlanarPose& robot) {
-    const OccupancyGrid2D grid = trail_.applyTo(grid_);
+    const OccupancyGrid2D& grid = *checked_grid_;
     const GridPathPlanner planner(grid, grid_options_);
     const std::vector<PlanarPose>& path = pursuit_.path();
     double ahead = 0.0;
-    bool blocked = false;
+    bool blocked = false, clear_yet = false;
     for (size_t i = pursuit_.progress(); i < path.size() && ahead <= check_distance_ && !blocked; ++i) {
       if (i > pursuit_.progress()) ahead += std::hypot(path[i].x - path[i - 1].x, path[i].y - path[i - 1].y);
-      // The robot's own surroundings do not count: a base that brushed a wall must leave.
-      if (std::hypot(path[i].x - robot.x, path[i].y - robot.y) <= grid_options_.robot_radius) continue;
       int cx, cy;
-      blocked = grid.cellOf(path[i].x, path[i].y, cx, cy) && planner.nearObstacle({cx, cy});
+      const bool near = grid.cellOf(path[i].x, path[i].y, cx, cy) && planner.nearObstacle({cx, cy});
+      // The way out of the inflation the robot stands in does not count (a base that
+      // brushed a wall must leave); only obstacles after the path is in the clear do.
+      clear_yet |= !near && std::hypot(path[i].x - robot.x, path[i].y - robot.y) > grid_options_.robot_radius;
+      blocked = near && clear_yet;
     }
     if (!blocked) return;
     // Around the obstacle to the farthest pose of the path the robot can still reach
@@ -220,11 +252,35 @@ class PathFollowerNodelet : public nodelet::Nodelet {
     NODELET_INFO("re-planned around a newly mapped obstacle (%u on this path)", replans_);
   }
 
-  void stop() { cmd_pub_.publish(geometry_msgs::Twist()); }
+  /// Whether the command keeps the footprint clear of the obstacles in the newest grid for
+  /// ~safety_horizon seconds.
+  bool clearAhead(const PlanarPose& pose, const PurePursuitCommand& command) const {
+    return !footprint_check_ || motionIsClear(*footprint_check_, *checked_grid_, pose, command.linear, command.angular,
+                                              safety_horizon_);
+  }
+
+  /// Whether forward commands have not moved the robot for ~stall_timeout: it pushes
+  /// against something (a bumper would say so on a real base).
+  bool stalled(const PlanarPose& pose, const PurePursuitCommand& command) {
+    const ros::WallTime now = ros::WallTime::now();
+    const bool pushing = command.linear > 0.5 * pursuit_options_.min_linear_speed;
+    if (!pushing || !stall_origin_ || std::hypot(pose.x - stall_origin_->x, pose.y - stall_origin_->y) > kStallDistance) {
+      stall_origin_ = pushing ? std::optional<PlanarPose>(pose) : std::nullopt;
+      stall_since_ = now;
+      return false;
+    }
+    return (now - stall_since_).toSec() >= stall_timeout_;
+  }
+
+  void stop() {
+    stall_origin_.reset();
+    cmd_pub_.publish(geometry_msgs::Twist());
+  }
 
   // parameters
   std::string world_frame_, base_frame_;
-  double rate_ = 20.0, pose_timeout_ = 0.5, check_distance_ = 3.0;
+  double rate_ = 20.0, pose_timeout_ = 0.5, check_distance_ = 3.0, stall_timeout_ = 2.0;
+  double footprint_radius_ = 0.4, safety_horizon_ = 0.6;
   GridPathOptions grid_options_;
   PurePursuitOptions pursuit_options_;
 
@@ -232,11 +288,15 @@ class PathFollowerNodelet : public nodelet::Nodelet {
   PurePursuit pursuit_;
   RobotTrail trail_{0.5};
   OccupancyGrid2D grid_;
+  std::unique_ptr<OccupancyGrid2D> checked_grid_;     ///< grid_ with the trail, for footprint_check_
+  std::unique_ptr<GridPathPlanner> footprint_check_;  ///< refers to *checked_grid_
   uint8_t state_ = roam::FollowerStatus::IDLE;
   ros::Time path_stamp_;
   uint32_t replans_ = 0;
   double travelled_ = 0.0;
   std::optional<PlanarPose> pose_;
+  std::optional<PlanarPose> stall_origin_;  ///< where forward driving started to make no progress
+  ros::WallTime stall_since_;
   ReasonThrottle log_throttle_{5.0};
 
   // ROS
