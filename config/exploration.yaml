@@ -10,7 +10,7 @@ ssmi_planner:                   # roam/SsmiPlanner: Alg. 3 on the robot's semant
   pose_spacing: 1.0             # [m] viewpoints along a candidate path at which its information is counted
   terminal_cost: 1.0            # [m] q(X) of eq. 4.2, added to the path length
   min_goal_distance: 0.8        # [m] frontiers nearer the robot are the unseen ground around it
-  max_approach_distance: 3.0    # [m] an unreachable frontier is approached to the nearest reachable cell this close
+  max_approach_distance: 8.0    # [m] an unreachable frontier is approached to the nearest reachable cell this close
   shared_near_range: 1.0        # [m] ray overlaps this close to a viewpoint still count (eq. 4.5)
   look_around_spacing: 1.0      # [m] turn on the spot where nothing is reachable, at most once per place
   look_around_steps: 3          # headings of a look-around, equal turns adding up to one full turn

@@ -24,7 +24,8 @@ semantic_mapping:               # roam/SemanticMapping: labelled clouds + tf2 ->
     clamp_max: 3.511031         # upper log-odds clamp of every class (probability 0.971)
     prior_occupancy: 0.5        # occupancy probability of unknown space and new voxels (h_0)
   projection_min_z: -0.5        # [m] lowest voxel centre height that projected_map considers
-  projection_max_z: 2.0         # [m] highest voxel centre height that projected_map considers
+  projection_max_z: 1.2         # [m] highest voxel centre height that projected_map considers: the
+                                #     robot's height (Husky / Jackal with sensors); lintels stay out
   marker_colour: class          # occupied_cells_vis_array colours: "class" (palette) or "height"
   publish_rate: 1.0             # [Hz] map, markers, projected map and stats, when the map changed
   tf_timeout: 0.5               # [s] a cloud whose transform is still missing then is dropped

@@ -8,7 +8,8 @@
   <arg name="classes" default="$(find roam)/config/classes_office.yaml" doc="class palette YAML"/>
   <arg name="world_frame" default="world" doc="map frame"/>
   <arg name="objective" default="ssmi" doc="'ssmi', 'fsmi' or 'frontier'"/>
-  <arg name="robot_radius" default="0.5" doc="[m] the base's footprint radius, inflation of obstacles"/>
+  <arg name="robot_radius" default="0.5" doc="[m] how far paths keep from obstacles (inflation of A*)"/>
+  <arg name="footprint_radius" default="0.4" doc="[m] the base's own radius (safety check of every command)"/>
   <arg name="max_linear_speed" default="0.5" doc="[m/s]"/>
   <arg name="auto_start" default="true" doc="plan by itself once map and pose are known (else call ssmi_planner/plan)"/>
   <arg name="exploration_config" default="$(find roam)/config/exploration.yaml" doc="planner and follower parameters"/>
@@ -26,11 +27,13 @@
       <param name="world_frame" value="$(arg world_frame)"/>
       <param name="objective" value="$(arg objective)"/>
       <param name="robot_radius" value="$(arg robot_radius)"/>
+      <param name="footprint_radius" value="$(arg footprint_radius)"/>
       <param name="auto_start" value="$(arg auto_start)"/>
     </node>
     <node pkg="nodelet" type="nodelet" name="path_follower" args="load roam/PathFollower mapping_manager" output="screen">
       <param name="world_frame" value="$(arg world_frame)"/>
       <param name="robot_radius" value="$(arg robot_radius)"/>
+      <param name="footprint_radius" value="$(arg footprint_radius)"/>
       <param name="max_linear_speed" value="$(arg max_linear_speed)"/>
     </node>
   </group>

@@ -3,8 +3,8 @@
 // Every 10 s the test fetches the map (semantic_mapping/get_map) and scores it against
 // the simulator's own world (roam::sim::evaluateMap, the same world built from the
 // simulator's parameters). It passes when the ground coverage reaches ~target_ground_coverage
-// within ~budget seconds with no collision reported by the simulator, and checks that
-// the planner published paths and scored frontiers along the way.
+// within ~budget seconds with at most ~max_collision_reports collision reports of the
+// simulator, and checks that the planner published paths and scored frontiers.
 #include <gtest/gtest.h>
 #include <nav_msgs/Path.h>
 #include <roam/FollowerStatus.h>
@@ -59,8 +59,10 @@ class Exploration : public ::testing::Test {
 TEST_F(Exploration, CoversTheOfficeWithoutCollisions) {
   ros::NodeHandle pnh("~");
   double budget = 300.0, target = 0.8;
+  int max_collisions = 0;
   pnh.getParam("budget", budget);
   pnh.getParam("target_ground_coverage", target);
+  pnh.getParam("max_collision_reports", max_collisions);
 
   std::atomic<int> paths{0}, frontier_msgs{0};
   std::atomic<double> travelled{0.0};
@@ -94,9 +96,12 @@ TEST_F(Exploration, CoversTheOfficeWithoutCollisions) {
   EXPECT_GT(paths, 1) << "the planner published no paths to frontiers";
   EXPECT_GT(frontier_msgs, 0);
   EXPECT_GT(travelled, 5.0);
-  const std::string collision = log_.find(
+  // The simulator reports a base pushing against a solid every 2 s; one stall the
+  // follower notices and backs off from is one or two reports, a base that keeps pushing
+  // many more.
+  const size_t collisions = log_.count(
       [](const rosgraph_msgs::Log& m) { return m.msg.find("collided with the world") != std::string::npos; });
-  EXPECT_EQ(collision, "") << "the simulator reported a collision";
+  EXPECT_LE(collisions, static_cast<size_t>(max_collisions)) << "collision reports of the simulator";
 }
 
 }  // namespace

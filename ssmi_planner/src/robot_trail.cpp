@@ -34,4 +34,13 @@ OccupancyGrid2D RobotTrail::applyTo(const OccupancyGrid2D& grid) const {
   return out;
 }
 
+OccupancyGrid2D RobotTrail::withObstacles(const OccupancyGrid2D& grid, const std::vector<Eigen::Vector2d>& points) {
+  OccupancyGrid2D out = grid;
+  for (const Eigen::Vector2d& p : points) {
+    int cx, cy;
+    if (grid.cellOf(p.x(), p.y(), cx, cy)) out.cells[static_cast<size_t>(cy) * grid.width + cx] = OccupancyGrid2D::kOccupied;
+  }
+  return out;
+}
+
 }  // namespace roam

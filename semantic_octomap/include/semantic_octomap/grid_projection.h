@@ -11,7 +11,7 @@ namespace roam {
 /// Which voxels make the 2-D traversability grid of a ground robot.
 struct GridProjectionOptions {
   double min_z = -0.5;  ///< z band [m] in the map frame
-  double max_z = 2.0;
+  double max_z = 1.2;  ///< a ground robot's height with its sensors; door lintels (2.1 m) stay out
   /// Occupied voxels of these classes (floor, road, grass) are driveable.
   std::vector<uint16_t> traversable_classes;
 };

@@ -30,7 +30,7 @@ struct ExplorationOptions {
   /// [m] a frontier the robot cannot reach (e.g. behind a door that looks too narrow from
   /// afar) is approached instead: a path to the reachable cell nearest to it, if that lies
   /// within this distance of the frontier. 0: unreachable frontiers are skipped.
-  double max_approach_distance = 3.0;
+  double max_approach_distance = 8.0;
   /// The sensor on the base (base frame: x forward, z up, at z = 0 of the world).
   Eigen::Isometry3d base_T_sensor = Eigen::Isometry3d(Eigen::Translation3d(0.0, 0.0, 0.5));
   double shared_near_range = 1.0;  ///< see TrajectoryInformationOptions

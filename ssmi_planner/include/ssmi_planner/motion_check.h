@@ -1,20 +1,23 @@
 #ifndef SSMI_PLANNER_MOTION_CHECK_H
 #define SSMI_PLANNER_MOTION_CHECK_H
 
-#include "ssmi_planner/grid_path_planner.h"
+#include "semantic_octomap/grid_projection.h"
 #include "ssmi_planner/planar_pose.h"
 
 namespace roam {
 
-/// Whether driving at (linear, angular) for `horizon_s` seconds from `start` keeps the
-/// base clear of the obstacles on `footprint`'s grid: a GridPathPlanner whose
-/// robot_radius is the base's footprint radius plus half a cell (an occupied cell's
-/// surface may lie half a cell closer than its centre). The arc is sampled every
-/// `step_m` metres (and every 0.1 rad of turn). A base that already stands within the
-/// footprint of an obstacle may move (it must be able to leave); turning on the spot is
-/// always clear for a circular base.
-bool motionIsClear(const GridPathPlanner& footprint, const OccupancyGrid2D& grid, const PlanarPose& start,
-                   double linear, double angular, double horizon_s, double step_m = 0.05);
+/// The distance [m] from (x, y) to the nearest occupied cell of `grid` (to the cell's
+/// square, not its centre), searched up to `max_distance`; max_distance when none is
+/// nearer.
+double distanceToOccupied(const OccupancyGrid2D& grid, double x, double y, double max_distance);
+
+/// Whether driving at (linear, angular) for `horizon_s` seconds from `start` keeps a
+/// circular base of `footprint_radius` off every occupied cell of `grid`, sampled along
+/// the exact unicycle arc every `step_m` metres (and every 0.1 rad of turn). A base
+/// that already touches an obstacle may move away from it (each sample must not come
+/// closer than the start); turning on the spot is always clear.
+bool motionIsClear(const OccupancyGrid2D& grid, double footprint_radius, const PlanarPose& start, double linear,
+                   double angular, double horizon_s, double step_m = 0.05);
 
 }  // namespace roam
 

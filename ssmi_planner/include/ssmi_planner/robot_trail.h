@@ -24,6 +24,9 @@ class RobotTrail {
   OccupancyGrid2D applyTo(const OccupancyGrid2D& grid) const;
   std::size_t size() const { return points_.size(); }
 
+  /// `grid` with the cells holding `points` occupied (obstacles a bumper found).
+  static OccupancyGrid2D withObstacles(const OccupancyGrid2D& grid, const std::vector<Eigen::Vector2d>& points);
+
  private:
   double radius_;
   std::vector<Eigen::Vector2d> points_;

@@ -34,6 +34,13 @@ namespace roam {
 constexpr size_t kMaxRejoinTries = 12;
 /// [m] driving forward, the robot must get this far within ~stall_timeout.
 constexpr double kStallDistance = 0.05;
+/// The newest contacts (stalls against unmapped obstacles) that are remembered.
+constexpr size_t kMaxContacts = 300;
+/// [m] a contact marks three points across the heading, this far to either side.
+constexpr double kContactHalfWidth = 0.15;
+/// After a stall the robot backs off at kBackOffSpeed [m/s] for kBackOffSeconds [s].
+constexpr double kBackOffSpeed = 0.15;
+constexpr double kBackOffSeconds = 1.5;
 
 class PathFollowerNodelet : public nodelet::Nodelet {
  private:
@@ -102,6 +109,7 @@ class PathFollowerNodelet : public nodelet::Nodelet {
     pursuit_.setPath(std::move(poses));
     state_ = pursuit_.path().empty() ? roam::FollowerStatus::IDLE : roam::FollowerStatus::FOLLOWING;
     if (state_ == roam::FollowerStatus::IDLE) stop();
+    else if (!pursuit_.turningOnTheSpot() && pose_) avoidNewObstacles(*pose_);
   }
 
   void onGrid(const nav_msgs::OccupancyGridConstPtr& msg) {
@@ -117,12 +125,7 @@ class PathFollowerNodelet : public nodelet::Nodelet {
       if (log_throttle_.shouldLog("grid")) NODELET_ERROR("projected_map dropped: %s", e.what());
       return;
     }
-    // The footprint check: the base's radius plus half a cell, since an occupied cell's
-    // surface may lie half a cell closer than its centre.
-    checked_grid_ = std::make_unique<OccupancyGrid2D>(trail_.applyTo(grid_));
-    GridPathOptions footprint;
-    footprint.robot_radius = footprint_radius_ + 0.5 * grid_.resolution;
-    footprint_check_ = std::make_unique<GridPathPlanner>(*checked_grid_, footprint);
+    updateCheckedGrid();
     if (state_ == roam::FollowerStatus::FOLLOWING && !pursuit_.turningOnTheSpot() && pose_) avoidNewObstacles(*pose_);
   }
 
@@ -156,32 +159,45 @@ class PathFollowerNodelet : public nodelet::Nodelet {
     }
     pose_ = pose;
     double remaining = 0.0;
-    if (state_ == roam::FollowerStatus::FOLLOWING) {
+    if (state_ == roam::FollowerStatus::FOLLOWING && !backing_off_until_.isZero()) {
+      if (ros::WallTime::now() < backing_off_until_) {
+        geometry_msgs::Twist twist;
+        twist.linear.x = -kBackOffSpeed;
+        cmd_pub_.publish(twist);
+      } else {
+        backing_off_until_ = ros::WallTime();
+        state_ = roam::FollowerStatus::BLOCKED;
+        stop();
+      }
+    } else if (state_ == roam::FollowerStatus::FOLLOWING) {
       if (!pose) {
         stop();
       } else {
         PurePursuitCommand command = pursuit_.step(*pose);
-        bool safe = command.reached || clearAhead(*pose, command);
-        if (!safe) {
-          // Pure pursuit would cut a corner into an obstacle: track the path closely.
-          command = pursuit_.step(*pose, grid_.resolution);
-          safe = command.reached || clearAhead(*pose, command);
-        }
+        // Where the lookahead would cut a corner into an obstacle, track the path cell by
+        // cell: its cells keep the planner's clearance, the shortcut does not.
+        if (!command.reached && !clearAhead(*pose, command)) command = pursuit_.step(*pose, grid_.resolution);
         remaining = command.remaining;
-        if (!safe) {
-          state_ = roam::FollowerStatus::BLOCKED;
-          stop();
-          NODELET_WARN("the way ahead along the path is not clear for the base's footprint: stopped, the path is "
-                       "blocked");
-        } else if (command.reached) {
+        if (command.reached) {
           state_ = roam::FollowerStatus::REACHED;
           stop();
           NODELET_DEBUG("goal reached");
         } else if (stalled(*pose, command)) {
-          state_ = roam::FollowerStatus::BLOCKED;
+          // A bumper would have said so: an obstacle the map does not show lies just ahead
+          // (a thin door leaf seen edge-on). Remember it, back off, and let the planner
+          // plan around it.
           stop();
-          NODELET_WARN("the robot does not move although driven for %.1f s (it touches an obstacle the map "
-                       "does not show): stopped, the path is blocked", stall_timeout_);
+          const Eigen::Vector2d heading(std::cos(pose->yaw), std::sin(pose->yaw));
+          const Eigen::Vector2d side(-heading.y(), heading.x());
+          for (double s : {-kContactHalfWidth, 0.0, kContactHalfWidth}) {
+            if (contacts_.size() >= kMaxContacts) contacts_.erase(contacts_.begin());
+            contacts_.push_back(pose->position() + (footprint_radius_ + 0.5 * grid_.resolution) * heading + s * side);
+          }
+          updateCheckedGrid();
+          NODELET_WARN("the robot does not move although driven for %.1f s: an obstacle the map does not show at "
+                       "(%.2f, %.2f); backing off, the path is blocked",
+                       stall_timeout_, contacts_[contacts_.size() - 2].x(), contacts_[contacts_.size() - 2].y());
+          backing_off_until_ = ros::WallTime::now() + ros::WallDuration(kBackOffSeconds);
         } else {
           geometry_msgs::Twist twist;
           twist.linear.x = command.linear;
@@ -198,12 +214,23 @@ class PathFollowerNodelet : public nodelet::Nodelet {
     status.remaining_m = remaining;
     status.travelled_m = travelled_;
     status.replans = replans_;
+    for (const Eigen::Vector2d& c : contacts_) {
+      geometry_msgs::Point p;
+      p.x = c.x();
+      p.y = c.y();
+      status.contacts.push_back(p);
+    }
     status_pub_.publish(status);
   }
 
-  /// Checks the path ahead against the newest grid; re-plans to the path's end around
-  /// what blocks it, or stops and reports BLOCKED when no way is left.
+  void updateCheckedGrid() {
+    checked_grid_ = std::make_unique<OccupancyGrid2D>(RobotTrail::withObstacles(trail_.applyTo(grid_), contacts_));
+  }
+
+  /// Checks the path ahead against the newest grid (and the contacts); re-plans to the
+  /// path's end around what blocks it, or stops and reports BLOCKED when no way is left.
   void avoidNewObstacles(const PlanarPose& robot) {
+    if (!checked_grid_ || !backing_off_until_.isZero()) return;
     const OccupancyGrid2D& grid = *checked_grid_;
     const GridPathPlanner planner(grid, grid_options_);
     const std::vector<PlanarPose>& path = pursuit_.path();
@@ -255,8 +282,8 @@ class PathFollowerNodelet : public nodelet::Nodelet {
   /// Whether the command keeps the footprint clear of the obstacles in the newest grid for
   /// ~safety_horizon seconds.
   bool clearAhead(const PlanarPose& pose, const PurePursuitCommand& command) const {
-    return !footprint_check_ || motionIsClear(*footprint_check_, *checked_grid_, pose, command.linear, command.angular,
-                                              safety_horizon_);
+    return !checked_grid_ ||
+           motionIsClear(*checked_grid_, footprint_radius_, pose, command.linear, command.angular, safety_horizon_);
   }
 
   /// Whether forward commands have not moved the robot for ~stall_timeout: it pushes
@@ -288,15 +315,16 @@ class PathFollowerNodelet : public nodelet::Nodelet {
   PurePursuit pursuit_;
   RobotTrail trail_{0.5};
   OccupancyGrid2D grid_;
-  std::unique_ptr<OccupancyGrid2D> checked_grid_;     ///< grid_ with the trail, for footprint_check_
-  std::unique_ptr<GridPathPlanner> footprint_check_;  ///< refers to *checked_grid_
+  std::unique_ptr<OccupancyGrid2D> checked_grid_;  ///< grid_ with the trail: what commands are checked on
   uint8_t state_ = roam::FollowerStatus::IDLE;
   ros::Time path_stamp_;
   uint32_t replans_ = 0;
   double travelled_ = 0.0;
   std::optional<PlanarPose> pose_;
+  std::vector<Eigen::Vector2d> contacts_;  ///< where the base stalled against unmapped obstacles
   std::optional<PlanarPose> stall_origin_;  ///< where forward driving started to make no progress
   ros::WallTime stall_since_;
+  ros::WallTime backing_off_until_;  ///< zero unless backing off after a stall
   ReasonThrottle log_throttle_{5.0};
 
   // ROS

@@ -97,13 +97,22 @@ class SsmiPlannerNodelet : public nodelet::Nodelet {
   }
 
   void onFollowerStatus(const roam::FollowerStatusConstPtr& status) {
+    if (status->header.frame_id == world_frame_) {
+      contacts_.clear();
+      for (const geometry_msgs::Point& p : status->contacts) contacts_.emplace_back(p.x, p.y);
+    }
     if (!last_path_stamp_ || status->path_stamp != *last_path_stamp_) return;  // about an older plan
     if (status->state == roam::FollowerStatus::REACHED) {
       last_path_stamp_.reset();
       plan("the follower reached the goal");
     } else if (status->state == roam::FollowerStatus::BLOCKED) {
       last_path_stamp_.reset();
-      plan("the follower reports the path blocked");
+      // A path blocked right after it was planned is planned again by the check timer,
+      // after the map has had time to change: no plan-block loop at the status rate.
+      if ((ros::WallTime::now() - last_plan_time_).toSec() < check_period_)
+        replan_pending_ = true;
+      else
+        plan("the follower reports the path blocked");
     }
   }
 
@@ -115,8 +124,8 @@ class SsmiPlannerNodelet : public nodelet::Nodelet {
       if (auto_start_) plan("start");
       return;
     }
-    if (waiting_) {
-      plan("waiting for a reachable frontier");
+    if (waiting_ || replan_pending_) {
+      plan(waiting_ ? "waiting for a reachable frontier" : "the follower reported the path blocked");
       return;
     }
     if (!supervisor_.goal() || !last_path_stamp_) return;
@@ -153,9 +162,11 @@ class SsmiPlannerNodelet : public nodelet::Nodelet {
     if (!sensorMount()) return "no plan: no transform from the base to the camera";
 
     const ros::WallTime start = ros::WallTime::now();
+    last_plan_time_ = start;
+    replan_pending_ = false;
     OccupancyGrid2D grid;
     const ExplorationDecision decision = map->read([&](const SemanticOcTree& tree) {
-      grid = projectToGrid(tree, projection_);
+      grid = RobotTrail::withObstacles(projectToGrid(tree, projection_), contacts_);
       return supervisor_.decide(tree, grid, *robot, pattern_, ros::WallTime::now().toSec());
     });
     const double plan_ms = (ros::WallTime::now() - start).toSec() * 1e3;
@@ -232,8 +243,10 @@ class SsmiPlannerNodelet : public nodelet::Nodelet {
 
   // state (all callbacks run on the nodelet's single-threaded queue)
   ExplorationSupervisor supervisor_{ExplorationSupervisorOptions()};
-  bool mount_known_ = false, started_ = false, waiting_ = false, done_ = false;
+  bool mount_known_ = false, started_ = false, waiting_ = false, replan_pending_ = false, done_ = false;
+  ros::WallTime last_plan_time_;
   std::optional<ros::Time> last_path_stamp_;
+  std::vector<Eigen::Vector2d> contacts_;  ///< the follower's stalls against unmapped obstacles
   ReasonThrottle log_throttle_{5.0};
 
   // ROS
