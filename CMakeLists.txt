@@ -11,6 +11,7 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra)
 
 find_package(catkin REQUIRED COMPONENTS
+  diagnostic_msgs
   geometry_msgs
   message_filters
   message_generation
@@ -34,7 +35,7 @@ add_subdirectory(roam_msgs)
 include_directories(BEFORE ${CATKIN_DEVEL_PREFIX}/${CATKIN_GLOBAL_INCLUDE_DESTINATION})
 
 catkin_package(
-  CATKIN_DEPENDS geometry_msgs message_filters message_runtime nav_msgs nodelet roscpp sensor_msgs std_msgs
+  CATKIN_DEPENDS diagnostic_msgs geometry_msgs message_filters message_runtime nav_msgs nodelet roscpp sensor_msgs std_msgs
                  std_srvs tf2_eigen tf2_ros visualization_msgs
 )
 

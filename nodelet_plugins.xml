@@ -10,6 +10,9 @@
   <class name="roam/SsmiPlanner" type="roam::SsmiPlannerNodelet" base_class_type="nodelet::Nodelet">
     <description>Single-robot exploration (Alg. 3): frontiers of the projected map, A* paths, semantic mutual information along each; publishes the best path, its goal, scored frontiers and exploration_done.</description>
   </class>
+  <class name="roam/ViewpointOptimizer" type="roam::ViewpointOptimizerNodelet" base_class_type="nodelet::Nodelet">
+    <description>Alg. 4: gradient ascent on SE(3) from the planner's frontier path (frontier_path); publishes optimized_viewpoints, a collision-free planned_path through them (A*), viewpoint_diagnostics and viewpoint_markers.</description>
+  </class>
   <class name="roam/PathFollower" type="roam::PathFollowerNodelet" base_class_type="nodelet::Nodelet">
     <description>Pure pursuit along planned_path to cmd_vel for a differential drive, with A* re-planning around newly mapped obstacles; reports follower_status.</description>
   </class>

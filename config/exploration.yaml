@@ -1,5 +1,6 @@
 # Parameters of the exploration nodelets with their defaults (launch/explore.launch loads
-# this file in the robot's namespace: /<robot_id>/ssmi_planner/..., /<robot_id>/path_follower/...).
+# this file in the robot's namespace: /<robot_id>/ssmi_planner/..., /<robot_id>/viewpoint_optimizer/...,
+# /<robot_id>/path_follower/...).
 # The map's own parameters (resolution, sensor model, classes, projection band) are read
 # from the mapping nodelet's section (config/mapping.yaml, semantic_mapping).
 
@@ -24,6 +25,37 @@ ssmi_planner:                   # roam/SsmiPlanner: Alg. 3 on the robot's semant
   pattern_columns: 32           # pixels used per viewpoint: columns x rows, spread evenly
   pattern_rows: 24
   sensor_max_range: 10.0        # [m] as the mapper's max_range
+  map_topic: semantic_octomap   # the mapper's map: shared in-process, else this topic
+  mapping_node: semantic_mapping  # whose private parameters describe the map
+
+viewpoint_optimizer:            # roam/ViewpointOptimizer: Alg. 4 from the planner's frontier path (objective gradient)
+  num_poses: 5                  # T, poses of the optimised trajectory (Sec. 5.5)
+  min_path_length: 0.5          # [m] shorter frontier paths (turns on the spot) go to the follower as they are
+  mode: exp2d                   # "exp2d" (planar fan through the projected map) or "exp3d" (sensor rays in the octree)
+  information_objective: ssmi   # I(V) per ray: "ssmi" or "fsmi"
+  num_orientations: 8           # |R|, headings of the viewpoint grid (Def. 4)
+  planar_rays: 32               # exp2d: directions over the full circle, cast once per cell
+  planar_fov: 1.5708            # exp2d: [rad] fan of a viewpoint (Sec. 5.5.1: 90 degrees)
+  planar_range: 10.0            # exp2d: [m]
+  xi_max: 2.0                   # neighbourhood radius of a pose in the metric of Gamma (5.14), Sec. 5.5
+  gamma: [1.0, 1.0, 1.0, 0.1, 0.1, 0.1]  # diag(Gamma) on [rho; theta]; Sec. 5.5's SE(2) diag(1, 1, 0.1) is its x, y, yaw part
+  collision_weight: 5.0e-4      # gamma_c of (5.12), Sec. 5.5
+  overlap_weight: 1.0           # gamma_q of (5.12), Sec. 5.5
+  fov_diameter: 0.0             # [m] |F| of (5.11), the applicable field of view; delta_q = |F| + xi_max
+  max_iterations: 50            # n_max of Alg. 4
+  step_size: 10.0               # l of X <- X exp(l psi^)
+  min_improvement: 1.0e-3       # Alg. 4 stops when an iteration raises f by less than 0.1%
+  max_step: 0.5                 # [m] longest step of one pose per iteration (l psi in nats/m is unbounded)
+  max_halvings: 4               # a step that lowers f is halved this often before Alg. 4 ends
+  robot_radius: 0.5             # [m] inflation for the A* path from viewpoint to viewpoint
+  max_shift: 1.0                # [m] a viewpoint too close to an obstacle moves at most this far to a driveable cell
+  sensor_type: pinhole          # exp3d only: the sensor's rays (as ssmi_planner's), mounted at ~sensor_frame (tf)
+  camera_width: 160
+  camera_height: 120
+  camera_fov: 1.5184
+  pattern_columns: 16           # exp3d: 16 x 4 rays per viewpoint (every ray is cast per orientation, once)
+  pattern_rows: 4
+  sensor_max_range: 10.0
   map_topic: semantic_octomap   # the mapper's map: shared in-process, else this topic
   mapping_node: semantic_mapping  # whose private parameters describe the map
 

@@ -3,11 +3,16 @@
        roam/SsmiPlanner and roam/PathFollower in the same nodelet manager, so the planner
        reads the mapper's tree without copies. Inputs: the robot's labelled depth camera
        and tf (world -> robot_id/base_link -> robot_id/camera); output: robot_id/cmd_vel.
-       Example: roslaunch roam explore.launch robot_id:=robot1 objective:=ssmi -->
+       With optimize_viewpoints:=true roam/ViewpointOptimizer joins them (Ch. 5): the
+       planner's path goes to frontier_path instead of planned_path, the optimiser refines
+       it by Alg. 4 (the planner's path, chosen by `objective`, is the initial trajectory)
+       and publishes planned_path through the optimised viewpoints for the follower.
+       Example: roslaunch roam explore.launch robot_id:=robot1 objective:=ssmi optimize_viewpoints:=true -->
   <arg name="robot_id" default="robot1" doc="robot namespace; frames robot_id/odom, robot_id/base_link, robot_id/camera"/>
   <arg name="classes" default="$(find roam)/config/classes_office.yaml" doc="class palette YAML"/>
   <arg name="world_frame" default="world" doc="map frame"/>
-  <arg name="objective" default="ssmi" doc="'ssmi', 'fsmi' or 'frontier'"/>
+  <arg name="objective" default="ssmi" doc="the planner's: 'ssmi', 'fsmi' or 'frontier'"/>
+  <arg name="optimize_viewpoints" default="false" doc="refine the planner's path by gradient ascent on SE(3) (roam/ViewpointOptimizer)"/>
   <arg name="robot_radius" default="0.5" doc="[m] the base's footprint radius, inflation of obstacles"/>
   <arg name="max_linear_speed" default="0.5" doc="[m/s]"/>
   <arg name="auto_start" default="true" doc="plan by itself once map and pose are known (else call ssmi_planner/plan)"/>
@@ -27,6 +32,13 @@
       <param name="objective" value="$(arg objective)"/>
       <param name="robot_radius" value="$(arg robot_radius)"/>
       <param name="auto_start" value="$(arg auto_start)"/>
+      <remap from="planned_path" to="frontier_path" if="$(arg optimize_viewpoints)"/>
+    </node>
+    <node if="$(arg optimize_viewpoints)" pkg="nodelet" type="nodelet" name="viewpoint_optimizer"
+          args="load roam/ViewpointOptimizer mapping_manager" output="screen">
+      <param name="robot_id" value="$(arg robot_id)"/>
+      <param name="world_frame" value="$(arg world_frame)"/>
+      <param name="robot_radius" value="$(arg robot_radius)"/>
     </node>
     <node pkg="nodelet" type="nodelet" name="path_follower" args="load roam/PathFollower mapping_manager" output="screen">
       <param name="world_frame" value="$(arg world_frame)"/>

@@ -54,6 +54,7 @@ add_library(roam_viewpoint_optimizer
   src/viewpoint_objective.cpp
   src/initial_trajectory.cpp
   src/viewpoint_optimizer.cpp
+  src/viewpoint_path.cpp
 )
 target_link_libraries(roam_viewpoint_optimizer PUBLIC roam_ssmi_planner PRIVATE ${OpenCV_LIBS})
 target_include_directories(roam_viewpoint_optimizer PRIVATE ${OpenCV_INCLUDE_DIRS})
@@ -65,7 +66,8 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_se3 test/test_se3.cpp)
   catkin_add_gtest(test_viewpoint_information test/test_viewpoint_information.cpp)
   catkin_add_gtest(test_viewpoint_optimizer test/test_viewpoint_optimizer.cpp)
-  foreach(t test_se3 test_viewpoint_information test_viewpoint_optimizer)
+  catkin_add_gtest(test_viewpoint_path test/test_viewpoint_path.cpp)
+  foreach(t test_se3 test_viewpoint_information test_viewpoint_optimizer test_viewpoint_path)
     target_link_libraries(${t} roam_viewpoint_optimizer GTest::gtest_main)
   endforeach()
 endif()
@@ -81,18 +83,20 @@ target_link_libraries(bench_viewpoints roam_viewpoint_optimizer roam_street_driv
 set_target_properties(bench_viewpoints PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
 install(TARGETS bench_viewpoints RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
-# --- ROS: parameter readers and message conversions, the nodelets roam/SsmiPlanner and
-# roam/PathFollower (nodelet_plugins.xml; launch/explore.launch) ---
+# --- ROS: parameter readers and message conversions, the nodelets roam/SsmiPlanner,
+# roam/ViewpointOptimizer and roam/PathFollower (nodelet_plugins.xml; launch/explore.launch) ---
 add_library(roam_ssmi_planner_ros
   src/ros/planner_params.cpp
   src/ros/planner_conversions.cpp
+  src/ros/viewpoint_messages.cpp
 )
 target_include_directories(roam_ssmi_planner_ros PUBLIC ${catkin_INCLUDE_DIRS})
-target_link_libraries(roam_ssmi_planner_ros PUBLIC roam_ssmi_planner ${catkin_LIBRARIES})
+target_link_libraries(roam_ssmi_planner_ros PUBLIC roam_viewpoint_optimizer ${catkin_LIBRARIES})
 add_dependencies(roam_ssmi_planner_ros ${roam_EXPORTED_TARGETS})
 
 add_library(roam_ssmi_planner_nodelets
   src/ros/ssmi_planner_nodelet.cpp
+  src/ros/viewpoint_optimizer_nodelet.cpp
   src/ros/path_follower_nodelet.cpp
 )
 target_link_libraries(roam_ssmi_planner_nodelets roam_ssmi_planner_ros roam_semantic_octomap_ros)
@@ -102,5 +106,8 @@ install(TARGETS roam_ssmi_planner_ros roam_ssmi_planner_nodelets
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_planner_conversions test/test_planner_conversions.cpp)
-  target_link_libraries(test_planner_conversions roam_ssmi_planner_ros GTest::gtest_main)
+  catkin_add_gtest(test_viewpoint_messages test/test_viewpoint_messages.cpp)
+  foreach(t test_planner_conversions test_viewpoint_messages)
+    target_link_libraries(${t} roam_ssmi_planner_ros GTest::gtest_main)
+  endforeach()
 endif()

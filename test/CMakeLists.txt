@@ -29,6 +29,11 @@ if(CATKIN_ENABLE_TESTING)
   target_include_directories(roam_explore_test PRIVATE ${catkin_INCLUDE_DIRS})
   target_link_libraries(roam_explore_test ${catkin_LIBRARIES} roam_semantic_octomap_ros roam_sim_ros roam_sim_metrics)
   add_dependencies(roam_explore_test roam_sim_nodelets roam_semantic_octomap_nodelets roam_ssmi_planner_nodelets)
+  # roam/ViewpointOptimizer on a synthetic map and frontier paths sent by the test.
+  add_rostest_gtest(roam_viewpoint_optimizer_test viewpoint_optimizer.test viewpoint_optimizer_test.cpp)
+  target_include_directories(roam_viewpoint_optimizer_test PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(roam_viewpoint_optimizer_test roam_ssmi_planner_ros roam_semantic_octomap_ros ${catkin_LIBRARIES})
+  add_dependencies(roam_viewpoint_optimizer_test roam_ssmi_planner_nodelets)
   # launch/mapping.launch + launch/ground_truth_metrics.launch fed with
   # test/bags/office_square.bag (scripts/record_bag): metrics, CSV, bad maps.
   add_rostest_gtest(roam_ground_truth_metrics_test ground_truth_metrics.test ground_truth_metrics_test.cpp)

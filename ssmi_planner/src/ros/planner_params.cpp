@@ -1,7 +1,9 @@
 #include "ssmi_planner/ros/planner_params.h"
 
+#include <cmath>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace roam {
 
@@ -101,6 +103,69 @@ PurePursuitOptions purePursuitOptionsFromRos(const ros::NodeHandle& nh) {
   } catch (const std::invalid_argument& e) {
     bad(std::string(e.what()).substr(0, std::string(e.what()).find(' ')), e.what());
   }
+  return o;
+}
+
+ViewpointOptimizerOptions viewpointOptimizerOptionsFromRos(const ros::NodeHandle& nh) {
+  ViewpointOptimizerOptions o;
+  ViewpointInformationOptions& info = o.information;
+  std::string mode, objective;
+  nh.param("mode", mode, std::string("exp2d"));
+  nh.param("information_objective", objective, std::string("ssmi"));
+  try {
+    info.mode = viewpointModeFromString(mode);
+  } catch (const std::invalid_argument& error) {
+    bad("mode", error.what());
+  }
+  try {
+    info.objective = rayObjectiveFromString(objective);
+  } catch (const std::invalid_argument& error) {
+    bad("information_objective", error.what());
+  }
+  nh.param("num_orientations", info.num_orientations, info.num_orientations);
+  if (info.num_orientations < 1) bad("num_orientations", "must be at least 1");
+  nh.param("planar_rays", info.planar_rays, info.planar_rays);
+  if (info.planar_rays < 1) bad("planar_rays", "must be at least 1");
+  nh.param("planar_fov", info.planar_fov, info.planar_fov);
+  if (!(info.planar_fov > 0.0 && info.planar_fov <= 2.0 * M_PI)) bad("planar_fov", "must lie in (0, 2 pi]");
+  nh.param("planar_range", info.planar_range, info.planar_range);
+  if (!(info.planar_range > 0.0) || !std::isfinite(info.planar_range)) bad("planar_range", "must be positive");
+  if (info.mode == ViewpointMode::kExp3d) info.pattern = sensorPatternFromRos(nh);
+
+  ViewpointObjectiveOptions& f = o.objective;
+  nh.param("xi_max", f.weights.xi_max, f.weights.xi_max);
+  if (!(f.weights.xi_max > 0.0) || !std::isfinite(f.weights.xi_max)) bad("xi_max", "must be positive");
+  std::vector<double> gamma(f.weights.gamma.data(), f.weights.gamma.data() + 6);
+  nh.param("gamma", gamma, gamma);
+  if (gamma.size() != 6) bad("gamma", "must hold 6 values, diag(Gamma) on [rho_x, rho_y, rho_z, theta_x, theta_y, theta_z]");
+  f.weights.gamma = Eigen::Map<const se3::Vector6d>(gamma.data());
+  if (!(f.weights.gamma.minCoeff() > 0.0) || !f.weights.gamma.allFinite()) bad("gamma", "must be positive");
+  nh.param("collision_weight", f.collision_weight, f.collision_weight);
+  if (!(f.collision_weight >= 0.0)) bad("collision_weight", "must not be negative");
+  nh.param("overlap_weight", f.overlap_weight, f.overlap_weight);
+  if (!(f.overlap_weight >= 0.0)) bad("overlap_weight", "must not be negative");
+  nh.param("fov_diameter", f.fov_diameter, f.fov_diameter);
+  if (!(f.fov_diameter >= 0.0)) bad("fov_diameter", "must not be negative");
+
+  nh.param("max_iterations", o.max_iterations, o.max_iterations);
+  if (o.max_iterations < 0) bad("max_iterations", "must not be negative");
+  nh.param("step_size", o.step_size, o.step_size);
+  if (!(o.step_size > 0.0)) bad("step_size", "must be positive");
+  nh.param("min_improvement", o.min_improvement, o.min_improvement);
+  if (!(o.min_improvement >= 0.0)) bad("min_improvement", "must not be negative");
+  nh.param("max_step", o.max_step, o.max_step);
+  if (!(o.max_step > 0.0)) bad("max_step", "must be positive");
+  nh.param("max_halvings", o.max_halvings, o.max_halvings);
+  if (o.max_halvings < 0) bad("max_halvings", "must not be negative");
+  return o;
+}
+
+ViewpointPathOptions viewpointPathOptionsFromRos(const ros::NodeHandle& nh) {
+  ViewpointPathOptions o;
+  nh.param("robot_radius", o.path.robot_radius, o.path.robot_radius);
+  if (!(o.path.robot_radius >= 0.0)) bad("robot_radius", "must not be negative");
+  nh.param("max_shift", o.max_shift, o.max_shift);
+  if (!(o.max_shift >= 0.0) || !std::isfinite(o.max_shift)) bad("max_shift", "must be finite and not negative");
   return o;
 }
 

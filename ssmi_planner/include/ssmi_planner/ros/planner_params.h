@@ -6,6 +6,8 @@
 #include "ssmi_planner/exploration_supervisor.h"
 #include "ssmi_planner/pure_pursuit.h"
 #include "ssmi_planner/sensor_pattern.h"
+#include "ssmi_planner/viewpoint_optimizer.h"
+#include "ssmi_planner/viewpoint_path.h"
 
 namespace roam {
 
@@ -27,6 +29,17 @@ SensorPattern sensorPatternFromRos(const ros::NodeHandle& private_nh);
 /// ~lookahead, ~max_linear_speed, ~max_angular_speed, ~rotate_in_place_angle,
 /// ~angular_gain, ~slow_down_distance, ~min_linear_speed, ~goal_tolerance, ~yaw_tolerance.
 PurePursuitOptions purePursuitOptionsFromRos(const ros::NodeHandle& private_nh);
+
+/// Alg. 4: ~mode ("exp2d" | "exp3d"), ~information_objective ("ssmi" | "fsmi"),
+/// ~num_orientations, Exp-2D's fan ~planar_rays, ~planar_fov, ~planar_range; for Exp-3D
+/// the rays of sensorPatternFromRos (the mount, base_T_sensor, is the caller's); the
+/// objective ~xi_max, ~gamma (6 values, [rho; theta]), ~collision_weight,
+/// ~overlap_weight, ~fov_diameter; the ascent ~max_iterations, ~step_size,
+/// ~min_improvement, ~max_step, ~max_halvings. Defaults: Sec. 5.5 (the library's).
+ViewpointOptimizerOptions viewpointOptimizerOptionsFromRos(const ros::NodeHandle& private_nh);
+
+/// ~robot_radius, ~max_shift: the follower's path through the optimised viewpoints.
+ViewpointPathOptions viewpointPathOptionsFromRos(const ros::NodeHandle& private_nh);
 
 }  // namespace roam
 
