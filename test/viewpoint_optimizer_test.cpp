@@ -240,6 +240,10 @@ TEST_F(ViewpointOptimizerNode, OptimisesIntoACollisionFreePathThroughTheViewpoin
   ASSERT_GE(poses.size(), 2u);
   EXPECT_NEAR(poses.front().x, -3.1, 1e-9);
   EXPECT_NEAR(poses.front().y, -0.1, 1e-9);
+  double length = 0.0;
+  for (size_t i = 1; i < poses.size(); ++i) length += std::hypot(poses[i].x - poses[i - 1].x, poses[i].y - poses[i - 1].y);
+  EXPECT_NEAR(std::stod(v.at("path_length_m")), length, 1e-3);
+  EXPECT_NEAR(std::stod(v.at("frontier_length_m")), 6.2, 1e-3);
   const roam::OccupancyGrid2D grid = roam::projectToGrid(*tree, roam::projectionFromRos(mapper, map_options.palette));
   roam::GridPathOptions grid_options;
   double max_shift = 0.0;

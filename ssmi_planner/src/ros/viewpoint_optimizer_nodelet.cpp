@@ -152,11 +152,12 @@ class ViewpointOptimizerNodelet : public nodelet::Nodelet {
       passOn(*msg, "no sensor mount from tf yet (Exp-3D)", diagnostic_msgs::DiagnosticStatus::WARN);
       return;
     }
-    optimize(*msg, frontier, positions, map);
+    optimize(*msg, frontier, positions, length, map);
   }
 
   void optimize(const nav_msgs::Path& msg, const std::vector<PlanarPose>& frontier,
-                const std::vector<Eigen::Vector2d>& positions, const std::shared_ptr<const SharedSemanticMap>& map) {
+                const std::vector<Eigen::Vector2d>& positions, double frontier_length,
+                const std::shared_ptr<const SharedSemanticMap>& map) {
     const ros::WallTime start = ros::WallTime::now();
     OccupancyGrid2D grid;
     ViewpointOptimization result;
@@ -181,11 +182,13 @@ class ViewpointOptimizerNodelet : public nodelet::Nodelet {
     const double optimize_ms = (ros::WallTime::now() - start).toSec() * 1e3;
 
     const ViewpointPath path = pathThroughViewpoints(grid, frontier.front(), result.poses, path_options_);
+    double path_length = 0.0;
+    for (size_t i = 1; i < path.poses.size(); ++i)
+      path_length += (path.poses[i].position() - path.poses[i - 1].position()).norm();
     diagnostic_msgs::DiagnosticStatus status = optimizationStatus(result, optimize_ms);
-    diagnostic_msgs::KeyValue visited;
-    visited.key = "viewpoints_visited";
-    visited.value = std::to_string(path.visited.size());
-    status.values.push_back(visited);
+    status.values.push_back(keyValue("viewpoints_visited", std::to_string(path.visited.size())));
+    status.values.push_back(keyValue("frontier_length_m", std::to_string(frontier_length)));
+    status.values.push_back(keyValue("path_length_m", std::to_string(path_length)));
     viewpoints_pub_.publish(toPoseArray(result.poses, world_frame_, msg.header.stamp));
     publishMarkers(result, msg.header.stamp);
     if (path.poses.empty()) {
@@ -201,9 +204,11 @@ class ViewpointOptimizerNodelet : public nodelet::Nodelet {
     path_pub_.publish(toPathMsg(path.poses, world_frame_, msg.header.stamp));
     status.level = diagnostic_msgs::DiagnosticStatus::OK;
     char text[200];
-    std::snprintf(text, sizeof(text), "%zu viewpoints after %d iterations, f %.4g -> %.4g, path through %zu of them",
-                  result.poses.size(), result.iterations, result.objective.front(), result.objective.back(),
-                  path.visited.size());
+    std::snprintf(text, sizeof(text),
+                  "%zu viewpoints after %d iterations, f %.4g -> %.4g, path of %.1f m through %zu of them (frontier "
+                  "path %.1f m)",
+                  result.poses.size(), result.iterations, result.objective.front(), result.objective.back(), path_length,
+                  path.visited.size(), frontier_length);
     status.message = text;
     publishDiagnostics(status, msg.header.stamp);
     NODELET_INFO("%s (%.0f ms, information %.3g nats)", text, optimize_ms, result.evaluation.information);
@@ -247,11 +252,15 @@ class ViewpointOptimizerNodelet : public nodelet::Nodelet {
     diagnostic_msgs::DiagnosticStatus status;
     status.level = level;
     status.message = "not optimised: " + why;
-    diagnostic_msgs::KeyValue iterations;
-    iterations.key = "iterations";
-    iterations.value = "0";
-    status.values.push_back(iterations);
+    status.values.push_back(keyValue("iterations", "0"));
     publishDiagnostics(status, msg.header.stamp);
+  }
+
+  static diagnostic_msgs::KeyValue keyValue(const std::string& key, const std::string& value) {
+    diagnostic_msgs::KeyValue kv;
+    kv.key = key;
+    kv.value = value;
+    return kv;
   }
 
   void publishDiagnostics(diagnostic_msgs::DiagnosticStatus status, const ros::Time& path_stamp) {
