@@ -37,6 +37,13 @@ class RosoutRecord {
     std::lock_guard<std::mutex> lock(mutex_);
     return log_.size();
   }
+  /// The first message (any level) that satisfies `matches`; "" when there is none.
+  std::string find(const std::function<bool(const rosgraph_msgs::Log&)>& matches) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    for (const rosgraph_msgs::Log& m : log_)
+      if (matches(m)) return m.msg;
+    return "";
+  }
   /// How many messages (any level) satisfy `matches`.
   size_t count(const std::function<bool(const rosgraph_msgs::Log&)>& matches) {
     std::lock_guard<std::mutex> lock(mutex_);
