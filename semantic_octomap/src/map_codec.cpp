@@ -34,8 +34,10 @@ octomap::OcTreeKey regionStart(const octomap::OcTreeKey& key, unsigned depth) {
 
 }  // namespace
 
-std::vector<uint8_t> MapCodec::encode(const SemanticOcTree& tree, const MapEncodeOptions& options) {
-  std::vector<uint8_t> body;
+namespace {
+
+/// The body up to and including a zero leaf count; returns the count's offset.
+size_t beginBody(const SemanticOcTree& tree, std::vector<uint8_t>& body) {
   ByteWriter w(body);
   w.f64(tree.getResolution());
   w.u8(static_cast<uint8_t>(tree.getTreeDepth()));
@@ -44,27 +46,30 @@ std::vector<uint8_t> MapCodec::encode(const SemanticOcTree& tree, const MapEncod
   for (const SemanticClass& c : tree.palette().classes()) w.u16(c.id);
   const size_t count_offset = body.size();
   w.u32(0);
-  uint32_t leaves = 0;
-  NodeRecord rec;
-  for (auto it = tree.begin_leafs(), end = tree.end_leafs(); it != end; ++it) {
-    const octomap::OcTreeKey key = it.getKey();
-    w.u16(key.k[0]);
-    w.u16(key.k[1]);
-    w.u16(key.k[2]);
-    w.u8(static_cast<uint8_t>(it.getDepth()));
-    rec.colour_set = it->isColourSet();
-    rec.colour = it->colour();
-    rec.semantics = it->semantics();
-    rec.encode(w);
-    ++leaves;
-  }
-  for (int i = 0; i < 4; ++i) body[count_offset + i] = static_cast<uint8_t>(leaves >> (8 * i));
+  return count_offset;
+}
 
+void writeLeaf(ByteWriter& w, const octomap::OcTreeKey& key, unsigned depth, const SemanticOcTreeNode& node,
+               NodeRecord& scratch) {
+  w.u16(key.k[0]);
+  w.u16(key.k[1]);
+  w.u16(key.k[2]);
+  w.u8(static_cast<uint8_t>(depth));
+  scratch.colour_set = node.isColourSet();
+  scratch.colour = node.colour();
+  scratch.semantics = node.semantics();
+  scratch.encode(w);
+}
+
+/// Fills in the leaf count, prepends the outer header and compresses.
+std::vector<uint8_t> seal(std::vector<uint8_t>& body, size_t count_offset, uint32_t leaves, bool delta,
+                          const MapEncodeOptions& options) {
+  for (int i = 0; i < 4; ++i) body[count_offset + i] = static_cast<uint8_t>(leaves >> (8 * i));
   std::vector<uint8_t> out;
   ByteWriter header(out);
   header.u32(kMagic);
-  header.u16(kVersion);
-  header.u8((options.compress ? 1 : 0) | (options.delta ? 2 : 0));
+  header.u16(MapCodec::kVersion);
+  header.u8((options.compress ? 1 : 0) | (delta ? 2 : 0));
   header.u8(0);
   header.u32(static_cast<uint32_t>(body.size()));
   if (!options.compress) {
@@ -77,6 +82,146 @@ std::vector<uint8_t> MapCodec::encode(const SemanticOcTree& tree, const MapEncod
   if (ZSTD_isError(n)) fail(std::string("zstd compression failed: ") + ZSTD_getErrorName(n));
   out.resize(kOuterHeaderBytes + n);
   return out;
+}
+
+/// The key OctoMap gives child `pos` of the node at `key`, one level below `depth`
+/// (as its leaf iterator computes them).
+octomap::OcTreeKey childKey(const octomap::OcTreeKey& key, unsigned depth, unsigned pos) {
+  octomap::OcTreeKey child;
+  octomap::computeChildKey(pos, static_cast<octomap::key_type>((1u << (kTreeDepth - 1)) >> (depth + 1)), key, child);
+  return child;
+}
+
+/// The leaves of `current` a receiver holding `reference` lacks or holds differently
+/// (MapCodec::encodeDelta), found by descending both trees together.
+class DeltaCollector {
+ public:
+  struct Changed {
+    octomap::OcTreeKey key;
+    unsigned depth;
+    const SemanticOcTreeNode* node;
+  };
+
+  DeltaCollector(const SemanticOcTree& current, const SemanticOcTree& reference, float min_change)
+      : current_(current), reference_(reference), min_change_(min_change) {
+    const octomap::key_type centre = 1u << (kTreeDepth - 1);
+    visit(current.getRoot(), reference.getRoot(), octomap::OcTreeKey(centre, centre, centre), 0);
+  }
+
+  std::vector<Changed> changed;
+  /// `reference` knows a region `current` does not: only a full map can say so.
+  bool needs_full = false;
+
+ private:
+  bool differs(const SemanticOcTreeNode& c, const SemanticOcTreeNode& r) const {
+    if (min_change_ <= 0.0f) return !(c == r);
+    return maxLogOddsDifference(c.semantics(), r.semantics(), current_.model().num_classes) > min_change_;
+  }
+
+  void emitAll(const SemanticOcTreeNode* c, const octomap::OcTreeKey& key, unsigned depth) {
+    if (!current_.nodeHasChildren(c)) {
+      changed.push_back({key, depth, c});
+      return;
+    }
+    for (unsigned i = 0; i < 8; ++i)
+      if (current_.nodeChildExists(c, i)) emitAll(current_.getNodeChild(c, i), childKey(key, depth, i), depth + 1);
+  }
+
+  /// Whether the receiver's subtree `r` covers the leaf `c`'s whole cube with values
+  /// `c` does not differ from.
+  bool covers(const SemanticOcTreeNode& c, const SemanticOcTreeNode* r) const {
+    if (!reference_.nodeHasChildren(r)) return !differs(c, *r);
+    for (unsigned i = 0; i < 8; ++i)
+      if (!reference_.nodeChildExists(r, i) || !covers(c, reference_.getNodeChild(r, i))) return false;
+    return true;
+  }
+
+  /// `c`'s cube lies inside the receiver's leaf `r`.
+  void visitInside(const SemanticOcTreeNode* c, const SemanticOcTreeNode& r, const octomap::OcTreeKey& key,
+                   unsigned depth) {
+    if (!current_.nodeHasChildren(c)) {
+      if (differs(*c, r)) changed.push_back({key, depth, c});
+      return;
+    }
+    for (unsigned i = 0; i < 8 && !needs_full; ++i) {
+      if (!current_.nodeChildExists(c, i)) {
+        needs_full = true;
+        return;
+      }
+      visitInside(current_.getNodeChild(c, i), r, childKey(key, depth, i), depth + 1);
+    }
+  }
+
+  void visit(const SemanticOcTreeNode* c, const SemanticOcTreeNode* r, const octomap::OcTreeKey& key,
+             unsigned depth) {
+    if (needs_full) return;
+    if (c == nullptr) {
+      needs_full = r != nullptr;
+      return;
+    }
+    if (r == nullptr) {
+      emitAll(c, key, depth);
+      return;
+    }
+    if (!current_.nodeHasChildren(c)) {
+      if (!covers(*c, r)) changed.push_back({key, depth, c});
+      return;
+    }
+    if (!reference_.nodeHasChildren(r)) {
+      visitInside(c, *r, key, depth);
+      return;
+    }
+    for (unsigned i = 0; i < 8; ++i)
+      visit(current_.nodeChildExists(c, i) ? current_.getNodeChild(c, i) : nullptr,
+            reference_.nodeChildExists(r, i) ? reference_.getNodeChild(r, i) : nullptr, childKey(key, depth, i),
+            depth + 1);
+  }
+
+  const SemanticOcTree& current_;
+  const SemanticOcTree& reference_;
+  float min_change_;
+};
+
+bool sameParameters(const SemanticOcTree& a, const SemanticOcTree& b) {
+  return a.getResolution() == b.getResolution() && a.model().num_stored_classes == b.model().num_stored_classes &&
+         a.palette().sameIds(b.palette());
+}
+
+}  // namespace
+
+std::vector<uint8_t> MapCodec::encode(const SemanticOcTree& tree, const MapEncodeOptions& options) {
+  std::vector<uint8_t> body;
+  const size_t count_offset = beginBody(tree, body);
+  ByteWriter w(body);
+  uint32_t leaves = 0;
+  NodeRecord scratch;
+  for (auto it = tree.begin_leafs(), end = tree.end_leafs(); it != end; ++it, ++leaves)
+    writeLeaf(w, it.getKey(), it.getDepth(), *it, scratch);
+  return seal(body, count_offset, leaves, options.delta, options);
+}
+
+std::vector<uint8_t> MapCodec::encodeDelta(const SemanticOcTree& current, SemanticOcTree& reference,
+                                           const MapDeltaOptions& delta, const MapEncodeOptions& options) {
+  if (!sameParameters(current, reference))
+    throw std::invalid_argument("MapCodec::encodeDelta: the reference map has another resolution, K_s or palette");
+  DeltaCollector collector(current, reference, delta.min_change);
+  const bool full = reference.getRoot() == nullptr || collector.needs_full;
+  if (full) {
+    collector.changed.clear();
+    for (auto it = current.begin_leafs(), end = current.end_leafs(); it != end; ++it)
+      collector.changed.push_back({it.getKey(), static_cast<unsigned>(it.getDepth()), &*it});
+  }
+  std::vector<uint8_t> body;
+  const size_t count_offset = beginBody(current, body);
+  ByteWriter w(body);
+  NodeRecord scratch;
+  for (const DeltaCollector::Changed& c : collector.changed) writeLeaf(w, c.key, c.depth, *c.node, scratch);
+  // The receiver's side, exactly as apply() will do it there.
+  if (full) reference.clear();
+  for (const DeltaCollector::Changed& c : collector.changed)
+    reference.setLeaf(c.key, c.depth, c.node->semantics(), c.node->isColourSet(), c.node->colour());
+  reference.updateInnerOccupancy();
+  return seal(body, count_offset, static_cast<uint32_t>(collector.changed.size()), !full, options);
 }
 
 namespace {

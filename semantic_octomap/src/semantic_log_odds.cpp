@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cassert>
+#include <cmath>
 #include <cstring>
 
 namespace roam {
@@ -183,6 +184,28 @@ SemanticLogOdds SemanticLogOdds::fuse(const SemanticLogOdds* const* children, in
   fused.others_ = others;
   fused.clampAndSort(model);
   return fused;
+}
+
+float maxLogOddsDifference(const SemanticLogOdds& a, const SemanticLogOdds& b, int num_classes) {
+  const auto share = [num_classes](const SemanticLogOdds& s) {
+    const int rest = num_classes - s.size();
+    return rest > 0 ? s.others() - std::log(static_cast<float>(rest)) : SemanticLogOdds::kEmpty;
+  };
+  const float share_a = share(a), share_b = share(b);
+  float largest = 0.0f;
+  int in_either = a.size();
+  for (const ClassLogOdds& e : a) {
+    const ClassLogOdds* o = b.find(e.class_id);
+    largest = std::max(largest, std::fabs(e.log_odds - (o ? o->log_odds : share_b)));
+  }
+  for (const ClassLogOdds& e : b) {
+    if (a.find(e.class_id)) continue;
+    ++in_either;
+    largest = std::max(largest, std::fabs(e.log_odds - share_a));
+  }
+  // The classes neither cell stores hold the two shares.
+  if (in_either < num_classes) largest = std::max(largest, std::fabs(share_a - share_b));
+  return largest;
 }
 
 bool SemanticLogOdds::operator==(const SemanticLogOdds& rhs) const {

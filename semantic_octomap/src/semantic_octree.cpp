@@ -212,8 +212,7 @@ size_t SemanticOcTree::clearRecurs(SemanticOcTreeNode* node, unsigned depth, con
     for (int a = 0; a < 3; ++a) inside = inside && centre(a) >= min(a) && centre(a) <= max(a);
   }
   if (inside) {
-    for (unsigned i = 0; i < 8; ++i)
-      if (nodeChildExists(node, i)) deleteNodeChild(node, i);
+    deleteDescendants(node);
     node->setSemantics(SemanticLogOdds(model_.clamp_min));
     return 1;
   }
@@ -300,12 +299,56 @@ SemanticOcTreeNode* SemanticOcTree::setLeaf(const octomap::OcTreeKey& key, unsig
     just_created = created;
   }
   // Whatever lay below is replaced by the leaf.
-  if (nodeHasChildren(node))
-    for (unsigned i = 0; i < 8; ++i)
-      if (nodeChildExists(node, i)) deleteNodeChild(node, i);
+  deleteDescendants(node);
   node->setSemantics(std::move(semantics));
   if (colour_set) node->setColour(colour);
   return node;
+}
+
+void SemanticOcTree::deleteDescendants(SemanticOcTreeNode* node) {
+  // OctoMap frees a child array only in pruneNode() (deleteNodeChild() asserts that the
+  // child it deletes has none): turn the 8 children into identical leaves, then prune.
+  if (!nodeHasChildren(node)) return;
+  for (unsigned i = 0; i < 8; ++i) {
+    SemanticOcTreeNode* child = nodeChildExists(node, i) ? getNodeChild(node, i) : createNodeChild(node, i);
+    deleteDescendants(child);
+    child->setSemantics(prior_);
+  }
+  if (!pruneNode(node)) throw std::logic_error("SemanticOcTree: identical leaf children were not pruned");
+}
+
+void SemanticOcTree::assignLeaves(std::vector<LeafAssignment>& leaves) {
+  uint64_t next_free = 0;
+  for (const LeafAssignment& leaf : leaves) {
+    if (leaf.depth > tree_depth) throw std::invalid_argument("SemanticOcTree::assignLeaves: depth beyond the tree depth");
+    const uint64_t size = uint64_t(1) << (3 * (tree_depth - leaf.depth));
+    if (leaf.morton & (size - 1)) throw std::invalid_argument("SemanticOcTree::assignLeaves: a leaf is not aligned to its depth");
+    if (leaf.morton < next_free)
+      throw std::invalid_argument("SemanticOcTree::assignLeaves: leaves are not sorted or overlap");
+    next_free = leaf.morton + size;
+    if (next_free > uint64_t(1) << (3 * tree_depth))
+      throw std::invalid_argument("SemanticOcTree::assignLeaves: a leaf lies outside the key range");
+  }
+  clear();
+  if (leaves.empty()) return;
+  ensureRoot();
+  assignRange(root, 0, leaves.data(), leaves.data() + leaves.size());
+}
+
+void SemanticOcTree::assignRange(SemanticOcTreeNode* node, unsigned depth, LeafAssignment* begin, LeafAssignment* end) {
+  if (begin->depth == depth) {  // sorted and disjoint: the only leaf in this cube
+    node->setSemantics(std::move(begin->semantics));
+    return;
+  }
+  const unsigned shift = 3 * (tree_depth - 1 - depth);
+  for (LeafAssignment* group = begin; group != end;) {
+    const unsigned pos = (group->morton >> shift) & 7;
+    LeafAssignment* group_end = group + 1;
+    while (group_end != end && ((group_end->morton >> shift) & 7) == pos) ++group_end;
+    assignRange(createNodeChild(node, pos), depth + 1, group, group_end);
+    group = group_end;
+  }
+  if (!pruneNode(node)) fuseChildren(node);
 }
 
 std::ostream& SemanticOcTree::writeData(std::ostream& s) const {

@@ -198,5 +198,100 @@ TEST(MapCodec, InvalidLeavesAreRefused) {
                std::runtime_error);  // others empty although class 2 is not stored
 }
 
+/// Every finest voxel the two trees know has the same node data: each leaf of one is
+/// looked up in the other (a coarse leaf against the finer leaves inside it and back).
+void expectSameVoxels(const SemanticOcTree& a, const SemanticOcTree& b) {
+  for (const SemanticOcTree* t : {&a, &b}) {
+    const SemanticOcTree& other = t == &a ? b : a;
+    for (auto it = t->begin_leafs(), end = t->end_leafs(); it != end; ++it) {
+      const SemanticOcTreeNode* n = other.search(it.getKey());
+      ASSERT_NE(n, nullptr) << "a leaf the other map does not know";
+      ASSERT_FALSE(other.nodeHasChildren(n) && it.getDepth() < 16) << "other map is finer: compared the other way";
+      ASSERT_TRUE(*n == *it);
+    }
+  }
+}
+
+/// A sender's map growing by a few clouds per step.
+struct GrowingMap {
+  std::unique_ptr<SemanticOcTree> tree = std::make_unique<SemanticOcTree>(test::makeOptions(5, 3, 0.2));
+  unsigned seed = 40;
+  void grow() { test::fillRandomScene(*tree, seed++, 2); }
+};
+
+TEST(MapCodecDelta, FullFirstThenDeltasReconstructTheSendersMapExactly) {
+  GrowingMap sender;
+  SemanticOcTree reference(sender.tree->options()), receiver(sender.tree->options());
+  for (int step = 0; step < 5; ++step) {
+    sender.grow();
+    const std::vector<uint8_t> payload = MapCodec::encodeDelta(*sender.tree, reference, MapDeltaOptions(), MapEncodeOptions());
+    const MapCodec::Decoded decoded = MapCodec::decode(payload);
+    EXPECT_EQ(decoded.delta, step > 0) << "step " << step;
+    if (step == 0) {
+      EXPECT_EQ(decoded.leaves.size(), sender.tree->getNumLeafNodes());
+    } else {
+      EXPECT_LT(decoded.leaves.size(), sender.tree->getNumLeafNodes()) << "step " << step;
+    }
+    MapCodec::apply(decoded, receiver);
+    expectSameVoxels(receiver, *sender.tree);
+    // The reference the sender keeps is exactly the receiver's tree.
+    EXPECT_EQ(fingerprint(reference), fingerprint(receiver));
+  }
+  // Nothing changed: an empty delta.
+  const MapCodec::Decoded idle =
+      MapCodec::decode(MapCodec::encodeDelta(*sender.tree, reference, MapDeltaOptions(), MapEncodeOptions()));
+  EXPECT_TRUE(idle.delta);
+  EXPECT_EQ(idle.leaves.size(), 0u);
+}
+
+TEST(MapCodecDelta, SmallChangesWaitUntilTheyExceedTheThreshold) {
+  GrowingMap sender;
+  SemanticOcTree reference(sender.tree->options()), receiver(sender.tree->options()),
+      exact_reference(sender.tree->options());
+  const int K = sender.tree->model().num_classes;
+  MapDeltaOptions coarse;
+  coarse.min_change = 0.5f;
+  size_t coarse_leaves = 0, exact_leaves = 0;
+  for (int step = 0; step < 4; ++step) {
+    sender.grow();
+    const MapCodec::Decoded d = MapCodec::decode(MapCodec::encodeDelta(*sender.tree, reference, coarse, MapEncodeOptions()));
+    MapCodec::apply(d, receiver);
+    const MapCodec::Decoded e =
+        MapCodec::decode(MapCodec::encodeDelta(*sender.tree, exact_reference, MapDeltaOptions(), MapEncodeOptions()));
+    if (step > 0) {
+      coarse_leaves += d.leaves.size();
+      exact_leaves += e.leaves.size();
+    }
+    // Every voxel of the receiver is within the threshold of the sender's.
+    float worst = 0.0f;
+    for (auto it = sender.tree->begin_leafs(), end = sender.tree->end_leafs(); it != end; ++it) {
+      const SemanticOcTreeNode* n = receiver.search(it.getKey());
+      ASSERT_NE(n, nullptr);
+      worst = std::max(worst, maxLogOddsDifference(n->semantics(), it->semantics(), K));
+    }
+    EXPECT_LE(worst, coarse.min_change) << "step " << step;
+  }
+  EXPECT_LT(coarse_leaves, exact_leaves);
+}
+
+TEST(MapCodecDelta, MapThatLostARegionIsSentInFull) {
+  GrowingMap sender;
+  SemanticOcTree reference(sender.tree->options()), receiver(sender.tree->options());
+  sender.grow();
+  MapCodec::apply(MapCodec::decode(MapCodec::encodeDelta(*sender.tree, reference, MapDeltaOptions(), MapEncodeOptions())),
+                  receiver);
+  sender.tree->clear();
+  sender.tree->integrateHit(sender.tree->coordToKey(0.5, 0.5, 0.5), 2);
+  const MapCodec::Decoded d =
+      MapCodec::decode(MapCodec::encodeDelta(*sender.tree, reference, MapDeltaOptions(), MapEncodeOptions()));
+  EXPECT_FALSE(d.delta);
+  EXPECT_EQ(d.leaves.size(), 1u);
+  MapCodec::apply(d, receiver);
+  EXPECT_TRUE(receiver == *sender.tree);
+
+  SemanticOcTree other(test::makeOptions(4, 3, 0.2));
+  EXPECT_THROW(MapCodec::encodeDelta(*sender.tree, other, MapDeltaOptions(), MapEncodeOptions()), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace roam

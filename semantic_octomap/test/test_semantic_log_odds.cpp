@@ -250,6 +250,28 @@ TEST(SemanticLogOdds, OneClassFusionInventsNoOthers) {
   EXPECT_EQ(fused.others(), SemanticLogOdds::kEmpty);
 }
 
+TEST(SemanticLogOdds, MaxDifferenceReadsOthersAsEvenShares) {
+  // K = 5. a stores class 1 (2.0) and 3 (0.5), others 1.0 over 3 classes; b stores
+  // class 3 (0.7) and 4 (1.5), others -0.2 over classes 1, 2, 5.
+  const ClassLogOdds a_entries[] = {{1, 2.0f}, {3, 0.5f}};
+  const ClassLogOdds b_entries[] = {{3, 0.7f}, {4, 1.5f}};
+  SemanticLogOdds a, b;
+  a.assign(a_entries, 2, 1.0f);
+  b.assign(b_entries, 2, -0.2f);
+  const double share_a = 1.0 - std::log(3.0), share_b = -0.2 - std::log(3.0);
+  const double expected = std::max({std::fabs(2.0 - share_b), std::fabs(0.5 - 0.7), std::fabs(share_a - 1.5),
+                                    std::fabs(share_a - share_b)});
+  EXPECT_NEAR(maxLogOddsDifference(a, b, 5), expected, kTol);
+  EXPECT_NEAR(maxLogOddsDifference(b, a, 5), expected, kTol);
+  EXPECT_EQ(maxLogOddsDifference(a, a, 5), 0.0f);
+  // Every class stored on one side: no shares of the other are compared beyond its list.
+  const ClassLogOdds full_entries[] = {{1, 1.0f}, {2, -1.0f}};
+  SemanticLogOdds full, prior(0.0f);
+  full.assign(full_entries, 2, SemanticLogOdds::kEmpty);
+  EXPECT_NEAR(maxLogOddsDifference(full, prior, 2), std::max(std::fabs(1.0 + std::log(2.0)), std::fabs(-1.0 + std::log(2.0))),
+              kTol);
+}
+
 TEST(MapStatistics, PmfAndEntropyOfThePrior) {
   const int K = 4;
   const SemanticLogOdds prior;  // occupancy 0.5, spread over 4 classes

@@ -233,6 +233,70 @@ TEST(SemanticOcTree, OccupancyOnlyUpdatesKeepLeavesConsistent) {
   EXPECT_EQ(node->semantics().mostLikelyClass(), 2);
 }
 
+TEST(SemanticOcTree, SetLeafAndClearReplaceDeepSubtrees) {
+  // A coarse leaf over voxels several levels down (OctoMap's deleteNodeChild() alone
+  // aborts on a child that has children).
+  SemanticOcTree tree(test::makeOptions(3, 2, 0.2));
+  const OcTreeKey a = tree.coordToKey(0.1, 0.1, 0.1), b = tree.coordToKey(1.3, 0.7, 0.5);
+  tree.integrateHit(a, 1);
+  tree.integrateHit(b, 2);
+  const size_t before = tree.size();
+  tree.setLeaf(a, 11, SemanticLogOdds(1.5f), false, {});
+  EXPECT_LT(tree.size(), before);
+  EXPECT_EQ(tree.size(), tree.calcNumNodes());
+  EXPECT_EQ(tree.getNumLeafNodes(), 1u);
+  EXPECT_EQ(tree.search(b)->semantics(), SemanticLogOdds(1.5f));
+
+  tree.integrateHit(a, 1);
+  tree.integrateHit(b, 3);
+  EXPECT_EQ(tree.clearToFree(octomap::point3d(-20, -20, -20), octomap::point3d(20, 20, 20)), 1u);
+  EXPECT_EQ(tree.size(), tree.calcNumNodes());
+  EXPECT_EQ(tree.search(b)->getLogOdds(), tree.model().clamp_min);
+}
+
+TEST(SemanticOcTree, AssignLeavesRebuildsTheTree) {
+  SemanticOcTree tree(test::makeOptions(4, 2, 0.2));
+  test::fillRandomScene(tree, 21, 3);
+  std::vector<LeafAssignment> leaves;
+  for (auto it = tree.begin_leafs(), end = tree.end_leafs(); it != end; ++it) {
+    const unsigned shift = 3 * (16 - it.getDepth());
+    leaves.push_back({mortonCode(it.getKey()) >> shift << shift, static_cast<uint8_t>(it.getDepth()), it->semantics()});
+  }
+  ASSERT_GT(leaves.size(), 1000u);
+  SemanticOcTree copy(tree.options());
+  copy.integrateHit(copy.coordToKey(9.0, 9.0, 9.0), 1);  // replaced
+  copy.assignLeaves(leaves);
+  EXPECT_EQ(copy.size(), tree.size());
+  EXPECT_EQ(copy.getNumLeafNodes(), tree.getNumLeafNodes());
+  // Same leaves, occupancy and Alg. 2 in every inner node (colour is not assigned).
+  for (auto a = tree.begin_tree(), b = copy.begin_tree(); a != tree.end_tree(); ++a, ++b) {
+    ASSERT_EQ(a.getKey(), b.getKey());
+    ASSERT_EQ(a.getDepth(), b.getDepth());
+    ASSERT_EQ(a->semantics(), b->semantics());
+    ASSERT_EQ(a->getValue(), b->getValue());
+  }
+}
+
+TEST(SemanticOcTree, AssignLeavesPrunesIdenticalSiblingsAndRejectsBadInput) {
+  SemanticOcTree tree(test::makeOptions(3, 2, 0.2));
+  const SemanticLogOdds free_space(-2.0f);
+  std::vector<LeafAssignment> eight;
+  for (uint64_t i = 0; i < 8; ++i) eight.push_back({(uint64_t(5) << 3) + i, 16, free_space});
+  tree.assignLeaves(eight);
+  EXPECT_EQ(tree.getNumLeafNodes(), 1u);  // pruned into their parent
+  auto it = tree.begin_leafs();
+  EXPECT_EQ(it.getDepth(), 15u);
+  EXPECT_EQ(it->semantics(), free_space);
+
+  std::vector<LeafAssignment> unsorted{{16, 16, free_space}, {8, 16, free_space}};
+  EXPECT_THROW(tree.assignLeaves(unsorted), std::invalid_argument);
+  std::vector<LeafAssignment> overlapping{{0, 15, free_space}, {3, 16, free_space}};
+  EXPECT_THROW(tree.assignLeaves(overlapping), std::invalid_argument);
+  std::vector<LeafAssignment> misaligned{{4, 15, free_space}};
+  EXPECT_THROW(tree.assignLeaves(misaligned), std::invalid_argument);
+  EXPECT_EQ(tree.getNumLeafNodes(), 1u);  // unchanged
+}
+
 TEST(MapStatistics, NormalisedEntropyWeighsVolume) {
   SemanticOcTree tree(test::makeOptions(2, 2, 0.1));
   const std::vector<OcTreeKey> keys = childrenOfOneParent(octomap::OcTree(0.1));

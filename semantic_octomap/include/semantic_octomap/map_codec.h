@@ -7,9 +7,6 @@
 #include <vector>
 #include <octomap/OcTreeKey.h>
 
-#include <cstdint>
-#include <vector>
-
 #include "semantic_octomap/node_record.h"
 #include "semantic_octomap/semantic_octree.h"
 
@@ -19,6 +16,15 @@ struct MapEncodeOptions {
   bool compress = true;
   int zstd_level = 3;
   bool delta = false;  ///< marks the leaves as a partial update
+};
+
+/// Which leaves a delta carries (MapCodec::encodeDelta).
+struct MapDeltaOptions {
+  /// A leaf is re-sent when one of its class log-odds moved by more than this since the
+  /// receiver's copy (maxLogOddsDifference); smaller changes wait until they add up to
+  /// more. 0 re-sends every leaf that differs in any way, colour included, so the
+  /// receiver's map equals the sender's.
+  float min_change = 0.0f;
 };
 
 /// Bounds on what a decoder accepts (no decompression bombs).
@@ -57,6 +63,16 @@ class MapCodec {
 
   /// All leaves of the tree.
   static std::vector<uint8_t> encode(const SemanticOcTree& tree, const MapEncodeOptions& options);
+  /// The leaves of `current` that a receiver holding `reference` lacks or holds off by
+  /// more than delta.min_change, as a delta payload (options.delta is ignored), and
+  /// `reference` updated to what the receiver holds after applying it, so a sender keeps
+  /// one reference per receiver (or per broadcast) and encodes the next delta against
+  /// it. An empty `reference` (nothing sent yet) gives the full map, as does a
+  /// `current` without a region `reference` knows (a delta cannot remove leaves: after
+  /// clear() or a load). Maps must share resolution, K_s and palette
+  /// (std::invalid_argument).
+  static std::vector<uint8_t> encodeDelta(const SemanticOcTree& current, SemanticOcTree& reference,
+                                          const MapDeltaOptions& delta, const MapEncodeOptions& options);
   /// The body size an encoded payload declares (its size once decompressed);
   /// throws std::runtime_error when the header is missing or malformed.
   static uint32_t declaredBodySize(const std::vector<uint8_t>& payload);

@@ -79,6 +79,11 @@ class SemanticLogOdds {
   uint8_t size_ = 0;
 };
 
+/// The largest change of any class log-odds between two cells of a K-class palette,
+/// max_k |a_k - b_k|, each read as Sec. 3.4 stores it: a class not stored holds an even
+/// share of `others`, others - log(K - size()). Delta messages compare leaves by it.
+float maxLogOddsDifference(const SemanticLogOdds& a, const SemanticLogOdds& b, int num_classes);
+
 /// log(exp(a) + exp(b)), exact for -inf arguments.
 inline float logAddExp(float a, float b) {
   if (a < b) std::swap(a, b);

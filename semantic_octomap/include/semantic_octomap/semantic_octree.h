@@ -34,6 +34,15 @@ struct VoxelObservation {
   Rgb colour;
 };
 
+/// One leaf for SemanticOcTree::assignLeaves(): the Morton code (morton.h) of the first
+/// finest-level voxel of its cube, which a leaf at `depth` aligns to a multiple of
+/// 8^(16 - depth), and its semantics.
+struct LeafAssignment {
+  uint64_t morton;
+  uint8_t depth;
+  SemanticLogOdds semantics;
+};
+
 /// The multi-class octree of Sec. 3.4: OctoMap's occupancy octree whose nodes carry
 /// SemanticLogOdds, updated by Alg. 1, fused child -> parent by Alg. 2, pruned when
 /// 8 leaf children are identical. Registered in OctoMap's factory as "SemanticOcTree".
@@ -90,6 +99,13 @@ class SemanticOcTree : public octomap::OccupancyOcTreeBase<SemanticOcTreeNode> {
   SemanticOcTreeNode* setLeaf(const octomap::OcTreeKey& key, unsigned depth, SemanticLogOdds semantics,
                               bool colour_set, Rgb colour);
 
+  /// Replaces the whole content by `leaves` (sorted by Morton code, not overlapping) in
+  /// one depth-first pass: identical leaf siblings are pruned and inner nodes fused
+  /// (Alg. 2) on the way up; no colour is set. The semantics are moved out of `leaves`.
+  /// Throws std::invalid_argument (tree unchanged) for unsorted, overlapping or
+  /// misaligned leaves. Builders of whole maps (consensus) use it instead of setLeaf().
+  void assignLeaves(std::vector<LeafAssignment>& leaves);
+
   /// .ot files: the tree parameters (K_s, sensor model, palette) precede the nodes.
   std::ostream& writeData(std::ostream& s) const override;
   /// Throws std::runtime_error on any inconsistency and leaves the tree empty.
@@ -113,6 +129,9 @@ class SemanticOcTree : public octomap::OccupancyOcTreeBase<SemanticOcTreeNode> {
   void applyObservation(SemanticOcTreeNode* leaf, const VoxelObservation& obs) const;
   void fuseChildren(SemanticOcTreeNode* node) const;
   void updateInnerRecurs(SemanticOcTreeNode* node, unsigned depth);
+  /// Frees every node below `node`, whatever its depth, keeping the node count right.
+  void deleteDescendants(SemanticOcTreeNode* node);
+  void assignRange(SemanticOcTreeNode* node, unsigned depth, LeafAssignment* begin, LeafAssignment* end);
   size_t clearRecurs(SemanticOcTreeNode* node, unsigned depth, const octomap::point3d& centre,
                      const octomap::point3d& min, const octomap::point3d& max);
   void readNodesRecurs(std::istream& s, SemanticOcTreeNode* node, unsigned depth);
