@@ -1,0 +1,24 @@
+# roam_consensus: distributed Riemannian optimisation (Alg. 5), map consensus on octree
+# leaves (Alg. 6), team planning on SE(3) (Alg. 7) and the planning ledger (Alg. 8) of
+# Ch. 6, a ROS-free library on semantic_octomap and ssmi_planner's viewpoint objective.
+add_library(roam_consensus
+  src/sphere.cpp
+  src/se3_product.cpp
+  src/communication_graph.cpp
+)
+target_include_directories(roam_consensus PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(roam_consensus PUBLIC roam_viewpoint_optimizer)
+install(TARGETS roam_consensus
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+install(DIRECTORY include/ DESTINATION ${CATKIN_GLOBAL_INCLUDE_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  set(roam_consensus_tests
+    test_distributed_optimizer
+  )
+  foreach(t ${roam_consensus_tests})
+    catkin_add_gtest(${t} test/${t}.cpp)
+    target_link_libraries(${t} roam_consensus GTest::gtest_main)
+  endforeach()
+endif()
