@@ -5,6 +5,12 @@ add_library(roam_consensus
   src/sphere.cpp
   src/se3_product.cpp
   src/communication_graph.cpp
+  src/log_odds_expansion.cpp
+  src/map_consensus.cpp
+  src/map_discrepancy.cpp
+  src/map_objective.cpp
+  src/map_sender.cpp
+  src/neighbour_map_buffer.cpp
 )
 target_include_directories(roam_consensus PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(roam_consensus PUBLIC roam_viewpoint_optimizer)
@@ -16,6 +22,8 @@ install(DIRECTORY include/ DESTINATION ${CATKIN_GLOBAL_INCLUDE_DESTINATION})
 if(CATKIN_ENABLE_TESTING)
   set(roam_consensus_tests
     test_distributed_optimizer
+    test_map_consensus
+    test_map_exchange
   )
   foreach(t ${roam_consensus_tests})
     catkin_add_gtest(${t} test/${t}.cpp)

@@ -248,6 +248,10 @@ uint32_t MapCodec::declaredBodySize(const std::vector<uint8_t>& payload) {
   return readOuterHeader(payload.data(), payload.size()).body_size;
 }
 
+bool MapCodec::isDelta(const std::vector<uint8_t>& payload) {
+  return readOuterHeader(payload.data(), payload.size()).delta;
+}
+
 MapCodec::Decoded MapCodec::decode(const uint8_t* data, size_t size, const MapDecodeLimits& limits) {
   Decoded map;
   const OuterHeader header = readOuterHeader(data, size);

@@ -227,6 +227,7 @@ TEST(MapCodecDelta, FullFirstThenDeltasReconstructTheSendersMapExactly) {
     const std::vector<uint8_t> payload = MapCodec::encodeDelta(*sender.tree, reference, MapDeltaOptions(), MapEncodeOptions());
     const MapCodec::Decoded decoded = MapCodec::decode(payload);
     EXPECT_EQ(decoded.delta, step > 0) << "step " << step;
+    EXPECT_EQ(MapCodec::isDelta(payload), step > 0);
     if (step == 0) {
       EXPECT_EQ(decoded.leaves.size(), sender.tree->getNumLeafNodes());
     } else {

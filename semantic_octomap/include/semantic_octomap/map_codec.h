@@ -76,6 +76,8 @@ class MapCodec {
   /// The body size an encoded payload declares (its size once decompressed);
   /// throws std::runtime_error when the header is missing or malformed.
   static uint32_t declaredBodySize(const std::vector<uint8_t>& payload);
+  /// Whether a payload is a delta (header flag); throws like declaredBodySize().
+  static bool isDelta(const std::vector<uint8_t>& payload);
   /// Parses and validates a message payload on its own (sizes, depth, keys aligned
   /// to their depth, leaves not overlapping, class ids in the sender's palette,
   /// finite numbers). Throws std::runtime_error with a description.

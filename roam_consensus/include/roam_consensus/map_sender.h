@@ -1,0 +1,56 @@
+#ifndef ROAM_CONSENSUS_MAP_SENDER_H
+#define ROAM_CONSENSUS_MAP_SENDER_H
+
+#include <cstdint>
+#include <vector>
+
+#include "semantic_octomap/map_codec.h"
+
+namespace roam {
+
+struct MapSenderOptions {
+  /// Leaves whose class log-odds moved by at most this since the receivers' copy wait
+  /// (MapDeltaOptions). Consensus moves every shared leaf a little at each integration;
+  /// 0.01 keeps those ripples off the link, and the receivers' copy within 0.01 of the
+  /// map.
+  MapDeltaOptions delta{0.01f};
+  MapEncodeOptions encode;
+  /// Every full_period-th message is the full map, so that a neighbour that joined
+  /// late or lost a message (NeighbourMapBuffer refuses a delta after a gap) recovers:
+  /// 12 x t_m^pub = 1 min by Table 6.1. 1: always full.
+  int full_period = 12;
+};
+
+/// One message for roam/SemanticOctomap.
+struct MapMessage {
+  uint64_t version = 0;  ///< map_version: 1, 2, ... per sender; a delta refers to version - 1
+  bool delta = false;
+  std::vector<uint8_t> payload;  ///< data, codec MapCodec::kName
+};
+
+/// The sending end of one map link (or of a topic all neighbours subscribe): every
+/// t_m^pub, encode() gives the map as a delta of the leaves changed by more than
+/// delta.min_change since the version the receivers last got (the first message, every
+/// full_period-th and the one after restart() are full). It keeps the receivers' copy
+/// (MapCodec::encodeDelta) and assumes every message arrives; a receiver that missed
+/// one waits for the next full map.
+class MapSender {
+ public:
+  /// Throws std::invalid_argument for bad options.
+  MapSender(const SemanticOcTreeOptions& map, const MapSenderOptions& options = {});
+
+  /// `map` must have the parameters given at construction (std::invalid_argument).
+  MapMessage encode(const SemanticOcTree& map);
+  /// The next message is full (a neighbour joined, a link came back).
+  void restart() { reference_.clear(); }
+  uint64_t version() const { return version_; }
+
+ private:
+  MapSenderOptions options_;
+  SemanticOcTree reference_;  ///< what the receivers hold
+  uint64_t version_ = 0;
+};
+
+}  // namespace roam
+
+#endif

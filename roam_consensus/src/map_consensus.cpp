@@ -1,0 +1,191 @@
+#include "roam_consensus/map_consensus.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "roam_consensus/map_objective.h"
+
+namespace roam {
+namespace {
+
+/// Alg. 1 line 12 on a compressed cell, as SemanticLogOdds clamps it: every stored
+/// class and `others`.
+SemanticLogOdds clamped(const SemanticLogOdds& s, float lo, float hi) {
+  ClassLogOdds entries[SemanticModel::kMaxStoredClasses];
+  int n = 0;
+  for (const ClassLogOdds& e : s) entries[n++] = {e.class_id, std::clamp(e.log_odds, lo, hi)};
+  SemanticLogOdds out;
+  out.assign(entries, n, s.others() == SemanticLogOdds::kEmpty ? s.others() : std::clamp(s.others(), lo, hi));
+  return out;
+}
+
+}  // namespace
+
+MapLocalStep mapLocalStepFromString(const std::string& name) {
+  if (name == "evidence") return MapLocalStep::kEvidence;
+  if (name == "gradient") return MapLocalStep::kGradient;
+  throw std::invalid_argument("unknown map consensus local step '" + name + "' (evidence, gradient)");
+}
+
+void MapConsensusOptions::validate() const {
+  if (!(consensus_step >= 0.0 && consensus_step <= 1.0))
+    throw std::invalid_argument("MapConsensusOptions: consensus_step (eps_m) must be in [0, 1]");
+  if (!(gradient_step >= 0.0)) throw std::invalid_argument("MapConsensusOptions: gradient_step must not be negative");
+}
+
+MapConsensus::MapConsensus(const MapConsensusOptions& options, const SemanticOcTreeOptions& map,
+                           const CommunicationGraph& graph, int self)
+    : options_(options),
+      map_(map),
+      expansion_(map.palette, map.num_stored_classes),
+      prior_(map.palette.size()),
+      clamp_min_(map.sensor_model.clamp_min),
+      clamp_max_(map.sensor_model.clamp_max),
+      graph_(graph),
+      self_(self),
+      state_(map.palette.size()) {
+  options.validate();
+  map.validate();
+  if (self < 0 || self >= graph.size()) throw std::invalid_argument("MapConsensus: robot outside the team");
+  // The prior of unknown space is the value every SemanticOcTree gives a new voxel.
+  expansion_.expand(SemanticLogOdds(map.sensor_model.priorLogOdds()), prior_.data());
+}
+
+void MapConsensus::checkMap(const SemanticOcTree& tree, const char* what) const {
+  if (!sameMapParameters(tree.options(), map_) ||
+      tree.options().sensor_model.prior_occupancy != map_.sensor_model.prior_occupancy)
+    throw std::invalid_argument(std::string("MapConsensus: the ") + what +
+                                " has another resolution, K_s, palette or prior");
+}
+
+MapIntegration MapConsensus::integrate(const SemanticOcTree& own, const std::vector<NeighbourMap>& neighbours) {
+  checkMap(own, "own map");
+  const size_t n = neighbours.size();
+  std::vector<LeafField> received;
+  received.reserve(n);
+  std::vector<double> weights;
+  for (size_t j = 0; j < n; ++j) {
+    const int robot = neighbours[j].robot;
+    if (robot == self_ || robot < 0 || robot >= graph_.size() || !graph_.adjacent(self_, robot))
+      throw std::invalid_argument("MapConsensus: robot " + std::to_string(robot) + " is not a neighbour");
+    for (size_t i = 0; i < j; ++i)
+      if (neighbours[i].robot == robot) throw std::invalid_argument("MapConsensus: a neighbour's map given twice");
+    checkMap(*neighbours[j].map, "neighbour's map");
+    received.push_back(expansion_.field(*neighbours[j].map));
+    weights.push_back(graph_.weight(self_, robot));
+  }
+  const LeafField own_field = expansion_.field(own);
+  std::vector<const LeafField*> fields{&own_field, &state_};
+  for (const LeafField& r : received) fields.push_back(&r);
+
+  const int K = expansion_.numClasses();
+  const bool evidence = options_.local_step == MapLocalStep::kEvidence;
+  const double eps = options_.consensus_step, team = graph_.size();
+  const double alpha = options_.gradient_step / (iterations_ + 1);
+  // phi of the team maps: h^j - h^i = |V| (s^j - s^i) for `evidence`.
+  const double phi_scale = evidence ? team * team : 1.0;
+  std::vector<double> phi(n, 0.0), gradient(K), sigma(K);
+  std::vector<float> mine(K), mixed(K);
+  LeafField next(K);
+  next.reserve(state_.size() + own_field.size());
+
+  forEachPiece(fields, [&](uint64_t start, uint64_t end, const long* cover) {
+    const float* own_h = cover[0] >= 0 ? own_field.values(cover[0]) : nullptr;
+    const float* state = cover[1] >= 0 ? state_.values(cover[1]) : nullptr;
+    if (evidence && state == nullptr && n == 0) return;  // nothing to correct
+    // What this robot exchanges for the piece: s^i = y^i + e^i, or h^i.
+    for (int k = 0; k < K; ++k) {
+      if (evidence)
+        mine[k] = (state ? state[k] : 0.0f) + (own_h ? own_h[k] - prior_[k] : 0.0f);
+      else
+        mine[k] = state ? state[k] : own_h ? own_h[k] : prior_[k];
+      mixed[k] = mine[k];
+    }
+    // Line 4, difference form; a neighbour that does not know the piece holds h_0
+    // (s = 0).
+    const double voxels = static_cast<double>(end - start);
+    for (size_t j = 0; j < n; ++j) {
+      const float* theirs = cover[2 + j] >= 0 ? received[j].values(cover[2 + j]) : nullptr;
+      double squared = 0.0;
+      for (int k = 0; k < K; ++k) {
+        const float t = theirs ? (evidence ? theirs[k] - prior_[k] : theirs[k]) : (evidence ? 0.0f : prior_[k]);
+        const double d = static_cast<double>(t) - mine[k];
+        mixed[k] += static_cast<float>(eps * weights[j] * d);
+        squared += d * d;
+      }
+      phi[j] += weights[j] * phi_scale * squared * voxels;
+    }
+    float* value = mixed.data();
+    if (evidence) {
+      // y^i(k+1) = s~^i - e^i.
+      if (own_h)
+        for (int k = 0; k < K; ++k) value[k] -= own_h[k] - prior_[k];
+    } else {
+      // Lines 6-11 towards log q_t^i, the own map (h_0 where it knows nothing).
+      mapObjectiveGradient(value, own_h ? own_h : prior_.data(), K, gradient.data(), sigma.data());
+      for (int k = 0; k < K; ++k) value[k] += static_cast<float>(alpha * gradient[k]);
+    }
+    forEachAlignedCube(start, end, [&](uint64_t cube, unsigned depth) {
+      std::copy(value, value + K, next.append(cube, depth));
+    });
+  });
+
+  state_.swap(next);
+  ++iterations_;
+  MapIntegration result;
+  for (size_t j = 0; j < n; ++j) result.discrepancy.emplace_back(neighbours[j].robot, phi[j]);
+  result.state_cubes = state_.size();
+  return result;
+}
+
+template <class F>
+void MapConsensus::writeMap(const SemanticOcTree& own, SemanticOcTree& out, bool clamp, F&& value) const {
+  checkMap(own, "own map");
+  checkMap(out, "output map");
+  const LeafField own_field = expansion_.field(own);  // read before `out` is replaced (it may be `own`)
+  const int K = expansion_.numClasses();
+  std::vector<float> h(K);
+  std::vector<LeafAssignment> leaves;
+  leaves.reserve(own_field.size() + state_.size());
+  forEachPiece({&own_field, &state_}, [&](uint64_t start, uint64_t end, const long* cover) {
+    value(cover[0] >= 0 ? own_field.values(cover[0]) : nullptr, cover[1] >= 0 ? state_.values(cover[1]) : nullptr,
+          h.data());
+    SemanticLogOdds s = expansion_.truncate(h.data());
+    if (clamp) s = clamped(s, clamp_min_, clamp_max_);
+    forEachAlignedCube(start, end, [&](uint64_t cube, unsigned depth) {
+      leaves.push_back({cube, static_cast<uint8_t>(depth), s});
+    });
+  });
+  out.assignLeaves(leaves);
+}
+
+void MapConsensus::exchangedMap(const SemanticOcTree& own, SemanticOcTree& out) const {
+  const int K = expansion_.numClasses();
+  if (options_.local_step == MapLocalStep::kEvidence) {
+    writeMap(own, out, false, [&](const float* own_h, const float* y, float* h) {
+      for (int k = 0; k < K; ++k) h[k] = prior_[k] + (y ? y[k] : 0.0f) + (own_h ? own_h[k] - prior_[k] : 0.0f);
+    });
+  } else {
+    writeMap(own, out, false, [&](const float* own_h, const float* state, float* h) {
+      std::copy_n(state ? state : own_h, K, h);
+    });
+  }
+}
+
+void MapConsensus::teamMap(const SemanticOcTree& own, SemanticOcTree& out) const {
+  const int K = expansion_.numClasses();
+  if (options_.local_step == MapLocalStep::kEvidence) {
+    const float team = static_cast<float>(graph_.size());
+    writeMap(own, out, true, [&](const float* own_h, const float* y, float* h) {
+      for (int k = 0; k < K; ++k)
+        h[k] = prior_[k] + team * ((y ? y[k] : 0.0f) + (own_h ? own_h[k] - prior_[k] : 0.0f));
+    });
+  } else {
+    writeMap(own, out, true, [&](const float* own_h, const float* state, float* h) {
+      std::copy_n(state ? state : own_h, K, h);
+    });
+  }
+}
+
+}  // namespace roam

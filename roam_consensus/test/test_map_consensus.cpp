@@ -1,0 +1,265 @@
+// Map consensus (Alg. 6 on octree leaves): the difference-form consensus step with the
+// `evidence` and `gradient` local steps, against a centralised map.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <memory>
+#include <random>
+
+#include "consensus_test_maps.h"
+#include "roam_consensus/map_consensus.h"
+#include "roam_consensus/map_discrepancy.h"
+#include "roam_consensus/map_objective.h"
+
+namespace roam {
+namespace {
+
+/// A team exchanging maps in synchronous rounds: every robot sends its exchanged map,
+/// then every robot integrates its neighbours'.
+struct Team {
+  CommunicationGraph graph;
+  SemanticOcTreeOptions map_options;
+  std::vector<std::unique_ptr<SemanticOcTree>> own, exchanged;
+  std::vector<MapConsensus> consensus;
+  SemanticOcTree central{map_options};
+
+  Team(const CommunicationGraph& g, const MapConsensusOptions& options, int stored = 3)
+      : graph(g), map_options(test_maps::mapOptions(stored)) {
+    for (int i = 0; i < graph.size(); ++i) {
+      own.push_back(std::make_unique<SemanticOcTree>(map_options));
+      exchanged.push_back(std::make_unique<SemanticOcTree>(map_options));
+      consensus.emplace_back(options, map_options, graph, i);
+    }
+  }
+  /// Robot i observes the box; so does the central map.
+  void observe(int i, double x0, double y0, double x1, double y1, uint32_t seed) {
+    const auto batches = test_maps::observeBox(*own[i], x0, y0, x1, y1, seed);
+    test_maps::apply(batches, *own[i]);
+    test_maps::apply(batches, central);
+  }
+  /// One round; returns phi (6.2) of the team maps before it, each edge once.
+  double round() {
+    for (int i = 0; i < graph.size(); ++i) consensus[i].exchangedMap(*own[i], *exchanged[i]);
+    double phi = 0.0;
+    for (int i = 0; i < graph.size(); ++i) {
+      std::vector<NeighbourMap> n;
+      for (int j : graph.neighbours(i)) n.push_back({j, exchanged[j].get()});
+      for (const auto& [j, phi_ij] : consensus[i].integrate(*own[i], n).discrepancy) phi += 0.5 * phi_ij;
+    }
+    return phi;
+  }
+  /// The largest |h - h_central| over every robot's team map.
+  double errorToCentral() const {
+    double worst = 0.0;
+    for (int i = 0; i < graph.size(); ++i) {
+      SemanticOcTree team(map_options);
+      consensus[i].teamMap(*own[i], team);
+      worst = std::max(worst, compareMaps(team, central).max_abs);
+    }
+    return worst;
+  }
+};
+
+TEST(MapConsensus, EvidenceOnALineOfThreeConvergesToTheCentralisedMap) {
+  Team team(CommunicationGraph::make(Topology::kLine, 3), MapConsensusOptions());
+  for (int i = 0; i < 3; ++i) team.observe(i, 2.0 * i, 0.0, 2.0 * i + 2.0, 2.0, 10 + i);  // disjoint
+  const double initial_error = team.errorToCentral();
+  EXPECT_GT(initial_error, 1.0);  // before any exchange each robot misses two thirds of the map
+  // No new data: phi of (6.2) decreases at every round.
+  double previous = team.round();
+  const double phi0 = previous;
+  EXPECT_GT(phi0, 100.0);
+  for (int k = 1; k < 450; ++k) {
+    const double phi = team.round();
+    ASSERT_LT(phi, previous) << "round " << k;
+    previous = phi;
+  }
+  EXPECT_LT(previous, 1e-9 * phi0);
+  EXPECT_LE(team.errorToCentral(), 1e-3);
+}
+
+/// h_0 + the sum of every robot's evidence, clamped: the centralised map where the
+/// sequence of Alg. 1 updates never met a clamp (the central tree clamps after each).
+std::unique_ptr<SemanticOcTree> summedEvidence(const Team& team) {
+  const LogOddsExpansion expansion(team.map_options.palette, team.map_options.num_stored_classes);
+  const int K = expansion.numClasses();
+  std::vector<float> prior(K), h(K);
+  expansion.expand(team.central.prior(), prior.data());
+  std::vector<LeafField> fields;
+  for (const auto& own : team.own) fields.push_back(expansion.field(*own));
+  std::vector<const LeafField*> pointers;
+  for (const LeafField& f : fields) pointers.push_back(&f);
+  std::vector<LeafAssignment> leaves;
+  const float lo = team.central.model().clamp_min, hi = team.central.model().clamp_max;
+  forEachPiece(pointers, [&](uint64_t start, uint64_t end, const long* cover) {
+    h = prior;
+    for (size_t i = 0; i < fields.size(); ++i)
+      if (cover[i] >= 0)
+        for (int k = 0; k < K; ++k) h[k] += fields[i].values(cover[i])[k] - prior[k];
+    for (float& v : h) v = std::clamp(v, lo, hi);
+    const SemanticLogOdds s = expansion.truncate(h.data());
+    forEachAlignedCube(start, end, [&](uint64_t c, unsigned d) { leaves.push_back({c, static_cast<uint8_t>(d), s}); });
+  });
+  auto map = std::make_unique<SemanticOcTree>(team.map_options);
+  map->assignLeaves(leaves);
+  return map;
+}
+
+TEST(MapConsensus, EvidenceFollowsDataArrivingDuringConsensus) {
+  // Four robots on a ring keep observing, also where the others have been; once the
+  // data stop, every team map converges to h_0 + the sum of all their evidence. K_s = K:
+  // overlapping evidence can hold more than K_s distinct classes, which a K_s message
+  // cannot carry.
+  Team team(CommunicationGraph::make(Topology::kRing, 4), MapConsensusOptions(), 5);
+  uint32_t seed = 50;
+  for (int k = 0; k < 120; ++k) {
+    if (k % 20 == 0)
+      for (int i = 0; i < 4; ++i)
+        team.observe(i, 1.2 * i + 0.4 * (k / 20), 0.0, 1.2 * i + 0.4 * (k / 20) + 1.6, 1.6, seed++);
+    team.round();
+  }
+  for (int k = 0; k < 500; ++k) team.round();
+  const auto expected = summedEvidence(team);
+  for (int i = 0; i < 4; ++i) {
+    SemanticOcTree map(team.map_options);
+    team.consensus[i].teamMap(*team.own[i], map);
+    EXPECT_LE(compareMaps(map, *expected).max_abs, 1e-3) << "robot " << i;
+  }
+  // The boxes overlap: the sum differs from one robot's map.
+  EXPECT_GT(compareMaps(*team.own[0], *expected).max_abs, 1.0);
+}
+
+TEST(MapConsensus, DefaultEvidenceIsExactWhereGradientAveragesTheRobotsMaps) {
+  // The measurement behind the default local step (README): after the same rounds,
+  // `evidence` holds the centralised map, `gradient` the robots' average (each voxel
+  // known to one robot of three is pulled two thirds of the way back to h_0).
+  MapConsensusOptions gradient;
+  gradient.local_step = MapLocalStep::kGradient;
+  Team evidence_team(CommunicationGraph::make(Topology::kFull, 3), MapConsensusOptions());
+  Team gradient_team(CommunicationGraph::make(Topology::kFull, 3), gradient);
+  for (Team* t : {&evidence_team, &gradient_team})
+    for (int i = 0; i < 3; ++i) t->observe(i, 2.0 * i, 0.0, 2.0 * i + 2.0, 2.0, 20 + i);
+  for (int k = 0; k < 300; ++k) {
+    evidence_team.round();
+    gradient_team.round();
+  }
+  const double evidence_error = evidence_team.errorToCentral(), gradient_error = gradient_team.errorToCentral();
+  RecordProperty("evidence_max_error", std::to_string(evidence_error));
+  RecordProperty("gradient_max_error", std::to_string(gradient_error));
+  EXPECT_LE(evidence_error, 1e-3);
+  EXPECT_GT(gradient_error, 1.0);
+}
+
+TEST(MapObjective, GradientOfMinusKlMatchesFiniteDifferences) {
+  // Alg. 6 lines 6-9 are the gradient of f^i (6.15).
+  std::mt19937 rng(4);
+  std::normal_distribution<float> g(0.0f, 2.0f);
+  for (int trial = 0; trial < 20; ++trial) {
+    float h[5], log_q[5];
+    for (int k = 0; k < 5; ++k) {
+      h[k] = g(rng);
+      log_q[k] = g(rng);
+    }
+    double gradient[5], sigma[5];
+    mapObjectiveGradient(h, log_q, 5, gradient, sigma);
+    for (int k = 0; k < 5; ++k) {
+      float up[5], down[5];
+      std::copy(h, h + 5, up);
+      std::copy(h, h + 5, down);
+      up[k] += 1e-2f;
+      down[k] -= 1e-2f;
+      const double numeric = (mapObjective(up, log_q, 5) - mapObjective(down, log_q, 5)) / 2e-2;
+      EXPECT_NEAR(gradient[k], numeric, 2e-4) << "class " << k;
+    }
+    EXPECT_LE(mapObjective(h, log_q, 5), 1e-12);  // -KL
+    EXPECT_NEAR(mapObjective(log_q, log_q, 5), 0.0, 1e-6);
+  }
+}
+
+TEST(MapConsensus, GradientAgreesAndClimbsTowardsTheMeanOfTheRobotsLogOdds) {
+  // With f^i = -KL(sigma(h) || sigma(h_own^i)) the consensus optimum of (6.15) is the
+  // mean of the own maps' log-odds. alpha_m = 1 / (k + 1) gets there slowly: the early
+  // large steps move the robots' mean, and a class of probability sigma_k corrects by
+  // about sigma_k alpha per step (measured: 0.51 after 100 rounds, 0.29 after 3000).
+  MapConsensusOptions options;
+  options.local_step = MapLocalStep::kGradient;
+  Team team(CommunicationGraph::make(Topology::kFull, 2), options, 5);  // K_s = K: the mean fits a message
+  team.observe(0, 0.0, 0.0, 1.6, 1.6, 31);
+  team.observe(1, 0.0, 0.0, 1.6, 1.6, 32);  // the same voxels, other observations
+  const LogOddsExpansion expansion(team.map_options.palette, 5);
+  const LeafField a = expansion.field(*team.own[0]), b = expansion.field(*team.own[1]);
+  const auto errors = [&] {
+    std::pair<double, double> worst{0.0, 0.0};  // to the mean, between the robots
+    SemanticOcTree m0(team.map_options), m1(team.map_options);
+    team.consensus[0].exchangedMap(*team.own[0], m0);
+    team.consensus[1].exchangedMap(*team.own[1], m1);
+    const LeafField h0 = expansion.field(m0), h1 = expansion.field(m1);
+    forEachPiece({&a, &b, &h0, &h1}, [&](uint64_t, uint64_t, const long* c) {
+      for (int k = 0; k < 5; ++k) {
+        const double mean = 0.5 * (a.values(c[0])[k] + b.values(c[1])[k]);
+        worst.first = std::max(worst.first, std::fabs(h0.values(c[2])[k] - mean));
+        worst.second = std::max(worst.second, std::fabs(static_cast<double>(h0.values(c[2])[k]) - h1.values(c[3])[k]));
+      }
+    });
+    return worst;
+  };
+  for (int k = 0; k < 100; ++k) team.round();
+  const auto early = errors();
+  for (int k = 100; k < 3000; ++k) team.round();
+  const auto late = errors();
+  EXPECT_LT(late.first, early.first);
+  EXPECT_LT(late.first, 0.35);
+  EXPECT_LT(late.second, 0.01);
+  EXPECT_LT(late.second, 0.1 * early.second);
+}
+
+TEST(MapConsensus, UnknownSpaceOfANeighbourIsThePrior) {
+  // One robot knows a voxel, its neighbour does not: one `gradient` step without the
+  // local pull (alpha = 0) moves it by eps A_ij (h_0 - h), the difference form with the
+  // neighbour's unknown space at h_0 -- not towards "nothing" and not by adding.
+  MapConsensusOptions options;
+  options.local_step = MapLocalStep::kGradient;
+  options.gradient_step = 0.0;
+  options.consensus_step = 0.5;
+  const CommunicationGraph graph = CommunicationGraph::make(Topology::kFull, 2);
+  MapConsensus robot(options, test_maps::mapOptions(), graph, 0);
+  SemanticOcTree own(test_maps::mapOptions()), neighbour(test_maps::mapOptions()), out(test_maps::mapOptions());
+  const octomap::OcTreeKey key = own.coordToKey(0.1, 0.1, 0.1), other = own.coordToKey(3.1, 0.1, 0.1);
+  own.integrateHit(key, 2);
+  neighbour.integrateHit(other, 4);
+  robot.integrate(own, {{1, &neighbour}});
+  robot.exchangedMap(own, out);
+  const LogOddsExpansion expansion(test_maps::mapOptions().palette, 3);
+  float h[5], h0[5], mixed[5];
+  expansion.expand(own.search(key)->semantics(), h);
+  expansion.expand(own.prior(), h0);
+  expansion.expand(out.search(key)->semantics(), mixed);
+  for (int k = 0; k < 5; ++k) EXPECT_NEAR(mixed[k], h[k] + 0.5 * 0.5 * (h0[k] - h[k]), 1e-5);
+  // And the voxel only the neighbour knows starts at h_0 here.
+  float theirs[5];
+  expansion.expand(neighbour.search(other)->semantics(), theirs);
+  expansion.expand(out.search(other)->semantics(), mixed);
+  for (int k = 0; k < 5; ++k) EXPECT_NEAR(mixed[k], h0[k] + 0.25 * (theirs[k] - h0[k]), 1e-5);
+}
+
+TEST(MapConsensus, RefusesStrangersAndOtherMaps) {
+  const CommunicationGraph line = CommunicationGraph::make(Topology::kLine, 3);
+  MapConsensus robot(MapConsensusOptions(), test_maps::mapOptions(), line, 0);
+  SemanticOcTree own(test_maps::mapOptions()), map(test_maps::mapOptions());
+  EXPECT_THROW(robot.integrate(own, {{2, &map}}), std::invalid_argument);  // not a neighbour
+  EXPECT_THROW(robot.integrate(own, {{1, &map}, {1, &map}}), std::invalid_argument);
+  SemanticOcTreeOptions other = test_maps::mapOptions();
+  other.num_stored_classes = 2;
+  SemanticOcTree wrong(other);
+  EXPECT_THROW(robot.integrate(own, {{1, &wrong}}), std::invalid_argument);
+  EXPECT_THROW(robot.teamMap(own, wrong), std::invalid_argument);
+  MapConsensusOptions bad;
+  bad.consensus_step = 1.5;
+  EXPECT_THROW(MapConsensus(bad, test_maps::mapOptions(), line, 0), std::invalid_argument);
+  EXPECT_THROW(MapConsensus(MapConsensusOptions(), test_maps::mapOptions(), line, 3), std::invalid_argument);
+  EXPECT_EQ(mapLocalStepFromString("gradient"), MapLocalStep::kGradient);
+  EXPECT_THROW(mapLocalStepFromString("sum"), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace roam
