@@ -11,6 +11,11 @@ add_library(roam_consensus
   src/map_objective.cpp
   src/map_sender.cpp
   src/neighbour_map_buffer.cpp
+  src/team_plan.cpp
+  src/fov_overlap.cpp
+  src/team_plan_consensus.cpp
+  src/viewpoint_gradient.cpp
+  src/frontier_team_plan.cpp
 )
 target_include_directories(roam_consensus PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(roam_consensus PUBLIC roam_viewpoint_optimizer)
@@ -24,9 +29,12 @@ if(CATKIN_ENABLE_TESTING)
     test_distributed_optimizer
     test_map_consensus
     test_map_exchange
+    test_team_plan
   )
   foreach(t ${roam_consensus_tests})
     catkin_add_gtest(${t} test/${t}.cpp)
     target_link_libraries(${t} roam_consensus GTest::gtest_main)
   endforeach()
+  # The small maps of the viewpoint optimiser's tests.
+  target_include_directories(test_team_plan PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../ssmi_planner/test)
 endif()
