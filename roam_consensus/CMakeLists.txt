@@ -16,6 +16,7 @@ add_library(roam_consensus
   src/team_plan_consensus.cpp
   src/viewpoint_gradient.cpp
   src/frontier_team_plan.cpp
+  src/ledger.cpp
 )
 target_include_directories(roam_consensus PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(roam_consensus PUBLIC roam_viewpoint_optimizer)
@@ -30,6 +31,7 @@ if(CATKIN_ENABLE_TESTING)
     test_map_consensus
     test_map_exchange
     test_team_plan
+    test_ledger
   )
   foreach(t ${roam_consensus_tests})
     catkin_add_gtest(${t} test/${t}.cpp)
