@@ -40,3 +40,9 @@ if(CATKIN_ENABLE_TESTING)
   # The small maps of the viewpoint optimiser's tests.
   target_include_directories(test_team_plan PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../ssmi_planner/test)
 endif()
+
+# What consensus costs a robot on a 50 x 50 m map: rosrun roam bench_consensus
+add_executable(bench_consensus tools/bench_consensus.cpp)
+target_link_libraries(bench_consensus roam_consensus)
+set_target_properties(bench_consensus PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
+install(TARGETS bench_consensus RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
