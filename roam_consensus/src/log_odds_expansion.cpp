@@ -25,7 +25,8 @@ void collectLeaves(const SemanticOcTree& tree, const SemanticOcTreeNode* node, u
 
 LogOddsExpansion::LogOddsExpansion(const ClassPalette& palette, int num_stored_classes)
     : palette_(palette), num_stored_(num_stored_classes) {
-  if (num_stored_classes < 1) throw std::invalid_argument("LogOddsExpansion: K_s must be positive");
+  if (num_stored_classes < 1 || num_stored_classes > SemanticModel::kMaxStoredClasses)
+    throw std::invalid_argument("LogOddsExpansion: K_s must be 1..8");
   for (const SemanticClass& c : palette.classes()) ids_.push_back(c.id);
 }
 

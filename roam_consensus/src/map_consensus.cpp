@@ -86,7 +86,8 @@ MapIntegration MapConsensus::integrate(const SemanticOcTree& own, const std::vec
   // phi of the team maps: h^j - h^i = |V| (s^j - s^i) for `evidence`.
   const double phi_scale = evidence ? team * team : 1.0;
   std::vector<double> phi(n, 0.0), gradient(K), sigma(K);
-  std::vector<float> mine(K), mixed(K);
+  std::vector<float> mine(K), value(K);
+  std::vector<double> step(K);
   LeafField next(K);
   next.reserve(state_.size() + own_field.size());
 
@@ -100,10 +101,10 @@ MapIntegration MapConsensus::integrate(const SemanticOcTree& own, const std::vec
         mine[k] = (state ? state[k] : 0.0f) + (own_h ? own_h[k] - prior_[k] : 0.0f);
       else
         mine[k] = state ? state[k] : own_h ? own_h[k] : prior_[k];
-      mixed[k] = mine[k];
     }
-    // Line 4, difference form; a neighbour that does not know the piece holds h_0
-    // (s = 0).
+    // Line 4 in difference form, eps sum_j A_ij (h^j - h^i); a neighbour that does not
+    // know the piece holds h_0 there (s = 0).
+    std::fill(step.begin(), step.end(), 0.0);
     const double voxels = static_cast<double>(end - start);
     for (size_t j = 0; j < n; ++j) {
       const float* theirs = cover[2 + j] >= 0 ? received[j].values(cover[2 + j]) : nullptr;
@@ -111,23 +112,23 @@ MapIntegration MapConsensus::integrate(const SemanticOcTree& own, const std::vec
       for (int k = 0; k < K; ++k) {
         const float t = theirs ? (evidence ? theirs[k] - prior_[k] : theirs[k]) : (evidence ? 0.0f : prior_[k]);
         const double d = static_cast<double>(t) - mine[k];
-        mixed[k] += static_cast<float>(eps * weights[j] * d);
+        step[k] += eps * weights[j] * d;
         squared += d * d;
       }
       phi[j] += weights[j] * phi_scale * squared * voxels;
     }
-    float* value = mixed.data();
     if (evidence) {
-      // y^i(k+1) = s~^i - e^i.
-      if (own_h)
-        for (int k = 0; k < K; ++k) value[k] -= own_h[k] - prior_[k];
+      // y^i(k+1) = y^i + the step: the corrections, apart from the robot's own evidence.
+      for (int k = 0; k < K; ++k) value[k] = static_cast<float>((state ? state[k] : 0.0) + step[k]);
     } else {
-      // Lines 6-11 towards log q_t^i, the own map (h_0 where it knows nothing).
-      mapObjectiveGradient(value, own_h ? own_h : prior_.data(), K, gradient.data(), sigma.data());
+      // Lines 6-11 at h~ = h + the step, towards log q_t^i, the own map (h_0 where it
+      // knows nothing).
+      for (int k = 0; k < K; ++k) value[k] = static_cast<float>(mine[k] + step[k]);
+      mapObjectiveGradient(value.data(), own_h ? own_h : prior_.data(), K, gradient.data(), sigma.data());
       for (int k = 0; k < K; ++k) value[k] += static_cast<float>(alpha * gradient[k]);
     }
     forEachAlignedCube(start, end, [&](uint64_t cube, unsigned depth) {
-      std::copy(value, value + K, next.append(cube, depth));
+      std::copy(value.begin(), value.end(), next.append(cube, depth));
     });
   });
 
@@ -135,7 +136,6 @@ MapIntegration MapConsensus::integrate(const SemanticOcTree& own, const std::vec
   ++iterations_;
   MapIntegration result;
   for (size_t j = 0; j < n; ++j) result.discrepancy.emplace_back(neighbours[j].robot, phi[j]);
-  result.state_cubes = state_.size();
   return result;
 }
 

@@ -65,17 +65,21 @@ TEST(MapConsensus, EvidenceOnALineOfThreeConvergesToTheCentralisedMap) {
   for (int i = 0; i < 3; ++i) team.observe(i, 2.0 * i, 0.0, 2.0 * i + 2.0, 2.0, 10 + i);  // disjoint
   const double initial_error = team.errorToCentral();
   EXPECT_GT(initial_error, 1.0);  // before any exchange each robot misses two thirds of the map
-  // No new data: phi of (6.2) decreases at every round.
+  // No new data: phi of (6.2) decreases at every round (down to the resolution of the
+  // floats the maps hold, ~1e-10 phi0 here).
   double previous = team.round();
   const double phi0 = previous;
   EXPECT_GT(phi0, 100.0);
   for (int k = 1; k < 450; ++k) {
     const double phi = team.round();
-    ASSERT_LT(phi, previous) << "round " << k;
+    if (previous > 1e-8 * phi0) {
+      ASSERT_LT(phi, previous) << "round " << k;
+    }
     previous = phi;
   }
   EXPECT_LT(previous, 1e-9 * phi0);
   EXPECT_LE(team.errorToCentral(), 1e-3);
+  EXPECT_EQ(team.consensus[1].iterations(), 450);
 }
 
 /// h_0 + the sum of every robot's evidence, clamped: the centralised map where the

@@ -172,6 +172,14 @@ TEST(MapLink, AMissedDeltaWaitsForTheNextFullMap) {
   EXPECT_LE(compareMaps(*buffer.map(1), map).max_abs, 0.01 + 1e-6);
   buffer.forget(1);
   EXPECT_EQ(buffer.map(1), nullptr);
+  // After restart() (the neighbour came back) the next message is full again.
+  sender.restart();
+  const MapMessage again = sender.encode(map);
+  EXPECT_EQ(again.version, 5u);
+  EXPECT_EQ(sender.version(), 5u);
+  EXPECT_FALSE(again.delta);
+  buffer.receive(1, again.version, again.payload.data(), again.payload.size());
+  EXPECT_LE(compareMaps(*buffer.map(1), map).max_abs, 0.0);
 }
 
 TEST(CompareMaps, UnknownSpaceIsThePrior) {

@@ -172,6 +172,8 @@ TEST(TeamPlanConsensus, BuffersOnlyNeighboursOfTheRoundAndClearsAfterEachIterati
   const PlanIteration second = robot.iterate(noObjective);
   EXPECT_EQ(second.neighbours, 0);
   EXPECT_EQ(second.iteration, 1);
+  EXPECT_EQ(robot.iteration(), 2);
+  EXPECT_EQ(robot.round(), 7u);
   robot.iterate(noObjective);
   EXPECT_TRUE(robot.finished());
   EXPECT_THROW(robot.iterate(noObjective), std::logic_error);

@@ -25,7 +25,6 @@ class LeafField {
 
   int numClasses() const { return num_classes_; }
   size_t size() const { return starts_.size(); }
-  bool empty() const { return starts_.empty(); }
   uint64_t start(size_t i) const { return starts_[i]; }
   unsigned depth(size_t i) const { return depths_[i]; }
   uint64_t end(size_t i) const { return starts_[i] + cubeVoxels(depths_[i]); }

@@ -26,7 +26,6 @@ class LogOddsExpansion {
   LogOddsExpansion(const ClassPalette& palette, int num_stored_classes);
 
   int numClasses() const { return static_cast<int>(ids_.size()); }
-  int numStoredClasses() const { return num_stored_; }
 
   /// h[k] for palette class k.
   void expand(const SemanticLogOdds& s, float* h) const;

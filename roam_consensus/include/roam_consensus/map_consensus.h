@@ -50,7 +50,6 @@ struct MapIntegration {
   /// between the two robots' team maps before the step (unknown = h_0; a pruned leaf
   /// counts its voxels).
   std::vector<std::pair<int, double>> discrepancy;
-  size_t state_cubes = 0;  ///< cubes of the consensus state after the step
 };
 
 /// Alg. 6 on the leaves of semantic octrees, one robot's side. Every t_m^int the robot
