@@ -50,7 +50,8 @@ struct DistributedOptimizerOptions {
 /// each agent takes the consensus step with its neighbours' states of iteration k,
 /// then an ascent step on its own objective f^i at the result. Robots run the two
 /// steps themselves (consensusStep and Exp of the gradient) on the states their
-/// neighbours sent (MapConsensus, TeamPlanConsensus).
+/// neighbours sent (MapConsensus, TeamPlanConsensus). The manifold and the graph must
+/// outlive the optimiser.
 template <class P, class T>
 class DistributedRiemannianOptimizer {
  public:
