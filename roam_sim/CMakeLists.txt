@@ -109,7 +109,7 @@ endif()
 # (src/ros/world_params.cpp) and the class palette with semantic_octomap's paletteFromParam.
 add_library(roam_sim_ros src/ros/world_params.cpp)
 target_include_directories(roam_sim_ros PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include ${catkin_INCLUDE_DIRS})
-target_link_libraries(roam_sim_ros PUBLIC roam_sim_worlds ${catkin_LIBRARIES})
+target_link_libraries(roam_sim_ros PUBLIC roam_sim_worlds roam_semantic_octomap_ros ${catkin_LIBRARIES})
 add_library(roam_sim_nodelets
   src/ros/sim_robot_nodelet.cpp
   src/ros/ground_truth_metrics_nodelet.cpp

@@ -66,6 +66,7 @@ add_library(roam_semantic_octomap_ros
   src/ros/cloud_conversion.cpp
   src/ros/mapping_params.cpp
   src/ros/semantic_map_source.cpp
+  src/ros/param_checks.cpp
 )
 target_include_directories(roam_semantic_octomap_ros PUBLIC ${catkin_INCLUDE_DIRS})
 target_link_libraries(roam_semantic_octomap_ros PUBLIC roam_semantic_octomap ${catkin_LIBRARIES})

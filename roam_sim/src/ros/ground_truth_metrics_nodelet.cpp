@@ -32,44 +32,41 @@
 #include "semantic_octomap/map_codec.h"
 #include "semantic_octomap/ros/mapping_params.h"
 #include "semantic_octomap/ros/reason_throttle.h"
+#include "semantic_octomap/ros/param_checks.h"
 
 namespace roam {
 
 namespace {
 
-[[noreturn]] void bad(const std::string& param, const std::string& why) {
-  throw std::invalid_argument("parameter ~" + param + ": " + why);
-}
-
 /// ~name as [x, y, z], or nothing when unset.
 std::optional<Eigen::Vector3d> pointParam(const ros::NodeHandle& pnh, const std::string& name) {
   XmlRpc::XmlRpcValue value;
   if (!pnh.getParam(name, value)) return std::nullopt;
-  if (value.getType() != XmlRpc::XmlRpcValue::TypeArray || value.size() != 3) bad(name, "expected [x, y, z]");
+  if (value.getType() != XmlRpc::XmlRpcValue::TypeArray || value.size() != 3) badParam(name, "expected [x, y, z]");
   Eigen::Vector3d p;
   for (int i = 0; i < 3; ++i) {
     XmlRpc::XmlRpcValue& v = value[i];
     if (v.getType() == XmlRpc::XmlRpcValue::TypeDouble) p[i] = static_cast<double>(v);
     else if (v.getType() == XmlRpc::XmlRpcValue::TypeInt) p[i] = static_cast<int>(v);
-    else bad(name, "expected [x, y, z] in metres");
+    else badParam(name, "expected [x, y, z] in metres");
   }
-  if (!p.allFinite()) bad(name, "must be finite");
+  if (!p.allFinite()) badParam(name, "must be finite");
   return p;
 }
 
 std::vector<std::string> robotsParam(const ros::NodeHandle& pnh) {
   XmlRpc::XmlRpcValue list;
   if (!pnh.getParam("robots", list) || list.getType() != XmlRpc::XmlRpcValue::TypeArray || list.size() == 0)
-    bad("robots", "expected a non-empty list of robot ids, e.g. [robot1, robot2]");
+    badParam("robots", "expected a non-empty list of robot ids, e.g. [robot1, robot2]");
   std::vector<std::string> robots;
   std::set<std::string> seen;
   for (int i = 0; i < list.size(); ++i) {
-    if (list[i].getType() != XmlRpc::XmlRpcValue::TypeString) bad("robots", "robot ids must be strings");
+    if (list[i].getType() != XmlRpc::XmlRpcValue::TypeString) badParam("robots", "robot ids must be strings");
     const std::string id = static_cast<std::string>(list[i]);
     std::string error;
     if (id.empty() || id.front() == '/' || !ros::names::validate(id, error))
-      bad("robots", "'" + id + "' is not a relative ROS name " + error);
-    if (!seen.insert(id).second) bad("robots", "'" + id + "' is listed twice");
+      badParam("robots", "'" + id + "' is not a relative ROS name " + error);
+    if (!seen.insert(id).second) badParam("robots", "'" + id + "' is listed twice");
     robots.push_back(id);
   }
   return robots;
@@ -201,26 +198,24 @@ class GroundTruthMetricsNodelet : public nodelet::Nodelet {
 
   void readParams(const ros::NodeHandle& pnh) {
     if (!pnh.hasParam("classes"))
-      bad("classes", "missing: load the palette of the world (config/classes_office.yaml or classes_village.yaml)");
+      badParam("classes", "missing: load the palette of the world (config/classes_office.yaml or classes_village.yaml)");
     palette_ = paletteFromParam(pnh, "classes");
     for (const std::string& id : robotsParam(pnh)) {
       robots_.emplace_back();
       robots_.back().id = id;
     }
-    pnh.param("period", period_, period_);
-    if (!(period_ > 0.0)) bad("period", "must be positive");
+    period_ = positiveParam(pnh, "period", period_);
 
     options_.min_corner = pointParam(pnh, "min_corner").value_or(world_->minCorner());
     options_.max_corner = pointParam(pnh, "max_corner").value_or(world_->maxCorner());
     if ((options_.min_corner.array() > options_.max_corner.array()).any())
-      bad("min_corner", "must not exceed ~max_corner on any axis");
+      badParam("min_corner", "must not exceed ~max_corner on any axis");
     // The procedural worlds have their ground surface at z = 0 over a slab below it: by
     // default the ground band reaches 0.3 m above z = 0.
     options_.ground_max_z = std::max(0.3, 0.3 - options_.min_corner.z());
-    pnh.param("ground_max_z", options_.ground_max_z, options_.ground_max_z);
-    if (!(options_.ground_max_z >= 0.0)) bad("ground_max_z", "must not be negative");
+    options_.ground_max_z = nonNegativeParam(pnh, "ground_max_z", options_.ground_max_z);
     pnh.param("class_tolerance", options_.class_tolerance, options_.class_tolerance);
-    if (options_.class_tolerance != 0 && options_.class_tolerance != 1) bad("class_tolerance", "must be 0 or 1 [voxels]");
+    if (options_.class_tolerance != 0 && options_.class_tolerance != 1) badParam("class_tolerance", "must be 0 or 1 [voxels]");
 
     std::string csv_path;
     pnh.param("csv_path", csv_path, csv_path);
@@ -228,7 +223,7 @@ class GroundTruthMetricsNodelet : public nodelet::Nodelet {
       try {
         csv_log_ = std::make_unique<sim::MetricsCsvLog>(csv_path, palette_);
       } catch (const std::runtime_error& e) {
-        bad("csv_path", e.what());
+        badParam("csv_path", e.what());
       }
     }
   }

@@ -39,14 +39,11 @@
 #include "roam_sim/ros/world_params.h"
 #include "semantic_octomap/ros/mapping_params.h"
 #include "semantic_octomap/ros/reason_throttle.h"
+#include "semantic_octomap/ros/param_checks.h"
 
 namespace roam {
 
 namespace {
-
-[[noreturn]] void bad(const std::string& param, const std::string& why) {
-  throw std::invalid_argument("parameter ~" + param + ": " + why);
-}
 
 Eigen::Isometry3d planarPose(double x, double y, double yaw, double z = 0.0) {
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
@@ -141,9 +138,9 @@ class SimRobotNodelet : public nodelet::Nodelet {
     std::string ns = getNodeHandle().getNamespace();
     while (!ns.empty() && ns.front() == '/') ns.erase(ns.begin());
     pnh.param("robot_id", robot_id_, ns);
-    if (robot_id_.empty()) bad("robot_id", "must not be empty (default: the namespace)");
+    if (robot_id_.empty()) badParam("robot_id", "must not be empty (default: the namespace)");
     pnh.param("world_frame", world_frame_, std::string("world"));
-    if (world_frame_.empty()) bad("world_frame", "must not be empty");
+    if (world_frame_.empty()) badParam("world_frame", "must not be empty");
 
     loadWorld(pnh);
 
@@ -165,10 +162,8 @@ class SimRobotNodelet : public nodelet::Nodelet {
                     start_x, start_y, robot_id_.c_str());
     snapshot_.pose = start;
 
-    pnh.param("rate", rate_, rate_);
-    if (!(rate_ > 0.0)) bad("rate", "must be positive");
-    pnh.param("cmd_timeout", cmd_timeout_, cmd_timeout_);
-    if (!(cmd_timeout_ > 0.0)) bad("cmd_timeout", "must be positive");
+    rate_ = positiveParam(pnh, "rate", rate_);
+    cmd_timeout_ = positiveParam(pnh, "cmd_timeout", cmd_timeout_);
 
     double ox = 0.0, oy = 0.0, oyaw = 0.0;
     pnh.param("odom_offset_x", ox, ox);
@@ -193,11 +188,11 @@ class SimRobotNodelet : public nodelet::Nodelet {
     pnh.param("camera_fov", fov, fov);
     pnh.param("camera_rate", camera_rate, camera_rate);
     pnh.param("camera_max_range", max_range, max_range);
-    if (!(camera_rate > 0.0)) bad("camera_rate", "must be positive");
+    if (!(camera_rate > 0.0)) badParam("camera_rate", "must be positive");
     try {
       camera_ = sim::CameraModel::fromHorizontalFov(width, height, fov, camera_rate, max_range);
     } catch (const std::invalid_argument& e) {
-      bad("camera_*", e.what());
+      badParam("camera_*", e.what());
     }
 
     pnh.param("range_sigma", noise_.range_sigma, noise_.range_sigma);
@@ -205,14 +200,14 @@ class SimRobotNodelet : public nodelet::Nodelet {
     try {
       noise_.validate();
     } catch (const std::invalid_argument& e) {
-      bad("range_sigma / ~mislabel_rate", e.what());
+      badParam("range_sigma / ~mislabel_rate", e.what());
     }
     int seed = 0;
     pnh.param("seed", seed, seed);
     seed_ = static_cast<uint64_t>(static_cast<uint32_t>(seed));
 
     if (!pnh.hasParam("classes"))
-      bad("classes", "missing: load the palette of the world (config/classes_office.yaml or classes_village.yaml)");
+      badParam("classes", "missing: load the palette of the world (config/classes_office.yaml or classes_village.yaml)");
     const ClassPalette palette = paletteFromParam(pnh, "classes");
     for (const SemanticClass& c : palette.classes())
       appearance_.classes.push_back({c.id, {{c.colour.r, c.colour.g, c.colour.b}}});
@@ -229,7 +224,7 @@ class SimRobotNodelet : public nodelet::Nodelet {
       pnh.param("tag_z", z, z);
       pnh.param("tag_yaw", yaw, yaw);
       pnh.param("tag_class", tag_class, tag_class);
-      if (tag_class < 1 || tag_class > 65535) bad("tag_class", "class ids are 1..65535");
+      if (tag_class < 1 || tag_class > 65535) badParam("tag_class", "class ids are 1..65535");
       // The printed face looks along yaw (normal (cos yaw, sin yaw, 0)), upright: tag z
       // points into the tag, y down, x to a viewer's right.
       const Eigen::Vector3d z_axis(-std::cos(yaw), -std::sin(yaw), 0.0), y_axis(0.0, 0.0, -1.0);
@@ -241,7 +236,7 @@ class SimRobotNodelet : public nodelet::Nodelet {
       try {
         tags_.emplace_back(tag_id, size, world_T_tag, static_cast<uint16_t>(tag_class));
       } catch (const std::invalid_argument& e) {
-        bad("tag_id / ~tag_size", e.what());
+        badParam("tag_id / ~tag_size", e.what());
       }
     }
   }

@@ -1,4 +1,5 @@
 #include "semantic_octomap/ros/mapping_params.h"
+#include "semantic_octomap/ros/param_checks.h"
 
 #include <ros/this_node.h>
 
@@ -7,18 +8,14 @@
 namespace roam {
 namespace {
 
-[[noreturn]] void bad(const std::string& param, const std::string& why) {
-  throw std::invalid_argument("parameter ~" + param + ": " + why);
-}
-
 int asInt(XmlRpc::XmlRpcValue& v, const std::string& what) {
-  if (v.getType() != XmlRpc::XmlRpcValue::TypeInt) bad(what, "expected an integer");
+  if (v.getType() != XmlRpc::XmlRpcValue::TypeInt) badParam(what, "expected an integer");
   return static_cast<int>(v);
 }
 
 uint16_t classId(XmlRpc::XmlRpcValue& v, const std::string& what) {
   const int id = asInt(v, what);
-  if (id < 1 || id > 65535) bad(what, "class ids are 1..65535, got " + std::to_string(id));
+  if (id < 1 || id > 65535) badParam(what, "class ids are 1..65535, got " + std::to_string(id));
   return static_cast<uint16_t>(id);
 }
 
@@ -34,24 +31,24 @@ ClassPalette paletteFromParam(const ros::NodeHandle& nh, const std::string& name
   XmlRpc::XmlRpcValue list;
   if (!nh.getParam(name, list)) return ClassPalette();
   if (list.getType() != XmlRpc::XmlRpcValue::TypeArray || list.size() == 0)
-    bad(name, "expected a non-empty list of {id, name, colour}");
+    badParam(name, "expected a non-empty list of {id, name, colour}");
   std::vector<SemanticClass> classes;
   for (int i = 0; i < list.size(); ++i) {
     XmlRpc::XmlRpcValue& entry = list[i];
     const std::string where = name + "[" + std::to_string(i) + "]";
     if (entry.getType() != XmlRpc::XmlRpcValue::TypeStruct || !entry.hasMember("id") || !entry.hasMember("name"))
-      bad(where, "expected {id: int, name: string, colour: [r, g, b]}");
+      badParam(where, "expected {id: int, name: string, colour: [r, g, b]}");
     SemanticClass c;
     c.id = classId(entry["id"], where + ".id");
-    if (entry["name"].getType() != XmlRpc::XmlRpcValue::TypeString) bad(where + ".name", "expected a string");
+    if (entry["name"].getType() != XmlRpc::XmlRpcValue::TypeString) badParam(where + ".name", "expected a string");
     c.name = static_cast<std::string>(entry["name"]);
     if (entry.hasMember("colour")) {
       XmlRpc::XmlRpcValue& rgb = entry["colour"];
-      if (rgb.getType() != XmlRpc::XmlRpcValue::TypeArray || rgb.size() != 3) bad(where + ".colour", "expected [r, g, b]");
+      if (rgb.getType() != XmlRpc::XmlRpcValue::TypeArray || rgb.size() != 3) badParam(where + ".colour", "expected [r, g, b]");
       uint8_t* channel[3] = {&c.colour.r, &c.colour.g, &c.colour.b};
       for (int k = 0; k < 3; ++k) {
         const int value = asInt(rgb[k], where + ".colour");
-        if (value < 0 || value > 255) bad(where + ".colour", "channels are 0..255");
+        if (value < 0 || value > 255) badParam(where + ".colour", "channels are 0..255");
         *channel[k] = static_cast<uint8_t>(value);
       }
     }
@@ -60,7 +57,7 @@ ClassPalette paletteFromParam(const ros::NodeHandle& nh, const std::string& name
   try {
     return ClassPalette(classes);
   } catch (const std::invalid_argument& e) {
-    bad(name, e.what());
+    badParam(name, e.what());
   }
 }
 
@@ -90,12 +87,12 @@ GridProjectionOptions projectionFromRos(const ros::NodeHandle& nh, const ClassPa
   nh.param("traversable_classes", traversable, traversable);
   for (int id : traversable) {
     if (!palette.contains(static_cast<uint16_t>(id)) || id < 1 || id > 65535)
-      bad("traversable_classes", "class " + std::to_string(id) + " is not in ~classes");
+      badParam("traversable_classes", "class " + std::to_string(id) + " is not in ~classes");
     projection.traversable_classes.push_back(static_cast<uint16_t>(id));
   }
   nh.param("projection_min_z", projection.min_z, projection.min_z);
   nh.param("projection_max_z", projection.max_z, projection.max_z);
-  if (!(projection.min_z < projection.max_z)) bad("projection_min_z", "must be below ~projection_max_z");
+  if (!(projection.min_z < projection.max_z)) badParam("projection_min_z", "must be below ~projection_max_z");
   return projection;
 }
 
@@ -110,22 +107,22 @@ MappingParams MappingParams::fromRos(const ros::NodeHandle& nh) {
   try {
     p.insertion.mode = insertionModeFromString(mode);
   } catch (const std::invalid_argument& e) {
-    bad("insertion_mode", e.what());
+    badParam("insertion_mode", e.what());
   }
   nh.param("max_range", p.insertion.max_range, p.insertion.max_range);
 
   std::string colour;
   nh.param("marker_colour", colour, std::string("class"));
-  if (colour != "class" && colour != "height") bad("marker_colour", "'class' or 'height', got '" + colour + "'");
+  if (colour != "class" && colour != "height") badParam("marker_colour", "'class' or 'height', got '" + colour + "'");
   p.colour_by_height = colour == "height";
   nh.param("publish_rate", p.publish_rate, p.publish_rate);
-  if (!(p.publish_rate > 0.0)) bad("publish_rate", "must be positive");
+  if (!(p.publish_rate > 0.0)) badParam("publish_rate", "must be positive");
   nh.param("tf_timeout", p.tf_timeout, p.tf_timeout);
-  if (!(p.tf_timeout >= 0.0)) bad("tf_timeout", "must not be negative");
+  if (!(p.tf_timeout >= 0.0)) badParam("tf_timeout", "must not be negative");
   nh.param("compress_map", p.compress_map, p.compress_map);
   nh.param("queue_size", p.queue_size, p.queue_size);
-  if (p.queue_size < 1) bad("queue_size", "must be at least 1");
-  if (p.world_frame.empty()) bad("world_frame", "must not be empty");
+  if (p.queue_size < 1) badParam("queue_size", "must be at least 1");
+  if (p.world_frame.empty()) badParam("world_frame", "must not be empty");
   return p;
 }
 

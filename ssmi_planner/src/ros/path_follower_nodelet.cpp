@@ -20,6 +20,7 @@
 #include <optional>
 #include <string>
 
+#include "semantic_octomap/ros/param_checks.h"
 #include "semantic_octomap/ros/reason_throttle.h"
 #include "ssmi_planner/grid_path_planner.h"
 #include "ssmi_planner/motion_check.h"
@@ -69,21 +70,15 @@ class PathFollowerNodelet : public nodelet::Nodelet {
     while (!ns.empty() && ns.front() == '/') ns.erase(ns.begin());
     pnh.param("world_frame", world_frame_, std::string("world"));
     pnh.param("base_frame", base_frame_, ns + "/base_link");
-    pnh.param("rate", rate_, rate_);
-    if (!(rate_ > 0.0)) throw std::invalid_argument("parameter ~rate: must be positive");
-    pnh.param("pose_timeout", pose_timeout_, pose_timeout_);
-    if (!(pose_timeout_ > 0.0)) throw std::invalid_argument("parameter ~pose_timeout: must be positive");
-    pnh.param("robot_radius", grid_options_.robot_radius, grid_options_.robot_radius);
-    if (!(grid_options_.robot_radius >= 0.0)) throw std::invalid_argument("parameter ~robot_radius: must not be negative");
-    footprint_radius_ = grid_options_.robot_radius - 0.1;
-    pnh.param("footprint_radius", footprint_radius_, footprint_radius_);
-    if (!(footprint_radius_ >= 0.0)) throw std::invalid_argument("parameter ~footprint_radius: must not be negative");
+    rate_ = positiveParam(pnh, "rate", rate_);
+    pose_timeout_ = positiveParam(pnh, "pose_timeout", pose_timeout_);
+    grid_options_.robot_radius = nonNegativeParam(pnh, "robot_radius", grid_options_.robot_radius);
+    footprint_radius_ =
+        nonNegativeParam(pnh, "footprint_radius", std::max(0.0, grid_options_.robot_radius - 0.1));
     trail_ = RobotTrail(footprint_radius_);
-    pnh.param("safety_horizon", safety_horizon_, safety_horizon_);
-    if (!(safety_horizon_ >= 0.0)) throw std::invalid_argument("parameter ~safety_horizon: must not be negative");
+    safety_horizon_ = nonNegativeParam(pnh, "safety_horizon", safety_horizon_);
     pnh.param("check_distance", check_distance_, check_distance_);
-    pnh.param("stall_timeout", stall_timeout_, stall_timeout_);
-    if (!(stall_timeout_ > 0.0)) throw std::invalid_argument("parameter ~stall_timeout: must be positive");
+    stall_timeout_ = positiveParam(pnh, "stall_timeout", stall_timeout_);
     pursuit_options_ = purePursuitOptionsFromRos(pnh);
     pursuit_ = PurePursuit(pursuit_options_);
   }

@@ -29,6 +29,7 @@
 #include "ssmi_planner/exploration_supervisor.h"
 #include "ssmi_planner/ros/planner_conversions.h"
 #include "ssmi_planner/ros/planner_params.h"
+#include "semantic_octomap/ros/param_checks.h"
 
 namespace roam {
 
@@ -78,15 +79,12 @@ class SsmiPlannerNodelet : public nodelet::Nodelet {
     pnh.param("mapping_node", mapping_node_, std::string("semantic_mapping"));
     pnh.param("auto_start", auto_start_, true);
     pnh.param("check_period", check_period_, 1.0);
-    if (!(check_period_ > 0.0)) bad("check_period", "must be positive");
+    if (!(check_period_ > 0.0)) badParam("check_period", "must be positive");
     supervisor_options_ = supervisorOptionsFromRos(pnh);
     pnh.param("objective", objective_name_, std::string("ssmi"));
     pattern_ = sensorPatternFromRos(pnh);
   }
 
-  [[noreturn]] static void bad(const std::string& param, const std::string& why) {
-    throw std::invalid_argument("parameter ~" + param + ": " + why);
-  }
 
   // --- triggers ----------------------------------------------------------------------
 

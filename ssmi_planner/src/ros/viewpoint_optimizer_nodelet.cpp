@@ -35,6 +35,7 @@
 #include "ssmi_planner/ros/viewpoint_messages.h"
 #include "ssmi_planner/viewpoint_optimizer.h"
 #include "ssmi_planner/viewpoint_path.h"
+#include "semantic_octomap/ros/param_checks.h"
 
 namespace roam {
 
@@ -88,21 +89,15 @@ class ViewpointOptimizerNodelet : public nodelet::Nodelet {
     pnh.param("sensor_frame", sensor_frame_, robot_id_ + "/camera");
     pnh.param("map_topic", map_topic_, std::string("semantic_octomap"));
     pnh.param("mapping_node", mapping_node_, std::string("semantic_mapping"));
-    pnh.param("num_poses", num_poses_, num_poses_);
-    if (num_poses_ < 1) bad("num_poses", "must be at least 1");
-    pnh.param("min_path_length", min_path_length_, min_path_length_);
-    if (!(min_path_length_ >= 0.0)) bad("min_path_length", "must not be negative");
+    num_poses_ = intParamAtLeast(pnh, "num_poses", num_poses_, 1);
+    min_path_length_ = nonNegativeParam(pnh, "min_path_length", min_path_length_);
     options_ = viewpointOptimizerOptionsFromRos(pnh);
     path_options_ = viewpointPathOptionsFromRos(pnh);
     double footprint = path_options_.path.robot_radius;
-    pnh.param("footprint_radius", footprint, footprint);
-    if (!(footprint >= 0.0)) bad("footprint_radius", "must not be negative");
+    footprint = nonNegativeParam(pnh, "footprint_radius", footprint);
     trail_ = RobotTrail(footprint);
   }
 
-  [[noreturn]] static void bad(const std::string& param, const std::string& why) {
-    throw std::invalid_argument("parameter ~" + param + ": " + why);
-  }
 
   // --- the frontier path -------------------------------------------------------------
 

@@ -1,0 +1,25 @@
+#ifndef SEMANTIC_OCTOMAP_ROS_PARAM_CHECKS_H
+#define SEMANTIC_OCTOMAP_ROS_PARAM_CHECKS_H
+
+// How every ROAM node reads and checks its private parameters: a bad value is a
+// std::invalid_argument naming the parameter, which the nodelet logs as FATAL.
+
+#include <ros/node_handle.h>
+
+#include <string>
+
+namespace roam {
+
+/// Throws std::invalid_argument("parameter ~name: why").
+[[noreturn]] void badParam(const std::string& name, const std::string& why);
+
+/// ~name (default `value`), which must be positive (and not NaN).
+double positiveParam(const ros::NodeHandle& private_nh, const std::string& name, double value);
+/// ~name (default `value`), which must not be negative (nor NaN).
+double nonNegativeParam(const ros::NodeHandle& private_nh, const std::string& name, double value);
+/// ~name (default `value`), which must be at least `min`.
+int intParamAtLeast(const ros::NodeHandle& private_nh, const std::string& name, int value, int min);
+
+}  // namespace roam
+
+#endif
