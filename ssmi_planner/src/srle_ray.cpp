@@ -3,12 +3,17 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 
 namespace roam {
 namespace {
 
-/// The deepest node covering `key` and its depth; nullptr with the depth of the
-/// unknown cube when the key lies in unknown space.
+/// SemanticLogOdds::operator== with its cheap tests inline: neighbouring leaves mostly
+/// differ in size or `others`.
+bool sameLogOdds(const SemanticLogOdds& a, const SemanticLogOdds& b) {
+  return &a == &b || (a.size() == b.size() && a.others() == b.others() && a == b);
+}
+
 /// Finds the deepest node covering a key, starting from the deepest ancestor it
 /// shares with the previous lookup: consecutive cubes along a ray are neighbours, so
 /// most lookups descend only a few levels.
@@ -26,11 +31,7 @@ class LeafFinder {
     // Depth of the deepest cube holding both this key and the previous one.
     unsigned differing = 0;
     for (int a = 0; a < 3; ++a) differing |= static_cast<unsigned>(key.k[a] ^ last_.k[a]);
-    unsigned common = max_depth_;
-    while (differing) {
-      differing >>= 1;
-      --common;
-    }
+    const unsigned common = max_depth_ - (differing ? 32 - __builtin_clz(differing) : 0);
     depth = std::min(common, last_depth_);
     const SemanticOcTreeNode* node = path_[depth];
     last_ = key;
@@ -133,15 +134,37 @@ class OffsetWalk {
   octomap::OcTreeKey current_;
 };
 
+/// -log p(free) = log(1 + exp(l)) of an element with occupancy log-odds l, remembering
+/// the last value: consecutive leaves along a ray mostly share theirs.
+class LogOccupiedRatio {
+ public:
+  double operator()(double occupancy) {
+    if (occupancy != last_occupancy_) {
+      last_occupancy_ = occupancy;
+      last_ = std::log1p(std::exp(occupancy));
+    }
+    return last_;
+  }
+
+ private:
+  double last_occupancy_ = std::numeric_limits<double>::quiet_NaN(), last_ = 0.0;
+};
+
 /// SRLE runs along the elements of `walk` (Def. 3): one lookup per leaf or unknown
 /// cube, equal consecutive leaves merged, stopped once p(free) of the elements so far
 /// falls below exp(log_free_limit).
 template <class Walk>
 SrleRay runsAlong(const SemanticOcTree& tree, double prior_occupancy, double log_free_limit, Walk& walk,
                   std::vector<octomap::OcTreeKey>* element_keys) {
+  // Collected here and copied once: a ray's vector allocated at its final size.
+  thread_local const std::unique_ptr<std::vector<SrleRun>> scratch = std::make_unique<std::vector<SrleRun>>();
+  std::vector<SrleRun>& runs = *scratch;
+  runs.clear();
   SrleRay ray;
   const unsigned max_depth = tree.getTreeDepth();
   LeafFinder leaves(tree);
+  LogOccupiedRatio log_occupied_ratio;
+  const bool stops = log_free_limit > -std::numeric_limits<double>::infinity();
   double log_free = 0.0;
   bool more = true;
   while (more && log_free >= log_free_limit) {
@@ -163,18 +186,16 @@ SrleRay runsAlong(const SemanticOcTree& tree, double prior_occupancy, double log
       more = walk.next();
     } while (more && inCube(walk.key()));
     const SemanticLogOdds* h = node ? &node->semantics() : &tree.prior();
-    if (!ray.runs.empty() && (ray.runs.back().log_odds == h || *ray.runs.back().log_odds == *h))
-      ray.runs.back().width += width;
+    if (!runs.empty() && sameLogOdds(*runs.back().log_odds, *h))
+      runs.back().width += width;
     else
-      ray.runs.push_back({width, h});
+      runs.push_back({width, h});
     ray.elements += width;
     // log p(free) = -log(1 + exp(occupancy log-odds)) per element; a leaf's value is
     // its occupancy log-odds.
-    if (log_free_limit > -std::numeric_limits<double>::infinity()) {
-      const double occupancy = node ? node->getLogOdds() : prior_occupancy;
-      log_free -= width * std::log1p(std::exp(occupancy));
-    }
+    if (stops) log_free -= width * log_occupied_ratio(node ? node->getLogOdds() : prior_occupancy);
   }
+  ray.runs.assign(runs.begin(), runs.end());
   return ray;
 }
 
