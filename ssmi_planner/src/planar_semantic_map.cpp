@@ -69,21 +69,22 @@ PlanarSemanticMap::PlanarSemanticMap(const SemanticOcTree& tree, const Occupancy
 
 SrleRay PlanarSemanticMap::cast(int x, int y, const PlanarRay& ray, double log_free_limit) const {
   SrleRay out;
+  cast(x, y, ray, log_free_limit, out);
+  return out;
+}
+
+void PlanarSemanticMap::cast(int x, int y, const PlanarRay& ray, double log_free_limit, SrleRay& out) const {
+  out.runs.clear();
+  out.elements = 0;
   double log_free = 0.0;
   for (const Eigen::Vector2i& o : ray.offsets) {
     if (log_free < log_free_limit) break;
     const int cx = x + o.x(), cy = y + o.y();
     const bool inside = cx >= 0 && cy >= 0 && cx < width_ && cy < height_;
     const size_t i = inside ? static_cast<size_t>(cy) * width_ + cx : 0;
-    const SemanticLogOdds* h = inside ? cells_[i] : prior_;
     log_free += inside ? log_free_[i] : prior_log_free_;
-    if (!out.runs.empty() && (out.runs.back().log_odds == h || *out.runs.back().log_odds == *h))
-      ++out.runs.back().width;
-    else
-      out.runs.push_back({1, h});
-    ++out.elements;
+    out.append(1, inside ? cells_[i] : prior_);
   }
-  return out;
 }
 
 }  // namespace roam

@@ -1,18 +1,14 @@
 #include "ssmi_planner/srle_ray.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <memory>
 
 namespace roam {
 namespace {
-
-/// SemanticLogOdds::operator== with its cheap tests inline: neighbouring leaves mostly
-/// differ in size or `others`.
-bool sameLogOdds(const SemanticLogOdds& a, const SemanticLogOdds& b) {
-  return &a == &b || (a.size() == b.size() && a.others() == b.others() && a == b);
-}
 
 /// Finds the deepest node covering a key, starting from the deepest ancestor it
 /// shares with the previous lookup: consecutive cubes along a ray are neighbours, so
@@ -85,9 +81,16 @@ class ElementWalk {
   /// Moves to the next element; false after the end voxel.
   bool next() {
     if (last_) return false;
-    const int dim = t_max_[0] < t_max_[1] ? (t_max_[0] < t_max_[2] ? 0 : 2) : (t_max_[1] < t_max_[2] ? 1 : 2);
-    current_[dim] += step_[dim];
-    t_max_[dim] += t_delta_[dim];
+    // Along the axis whose border comes first (ties as computeRayKeys breaks them),
+    // selected without branches: which axis it is follows no pattern a branch
+    // predictor could learn. Adding 0 leaves the others unchanged.
+    const bool x_first = t_max_[0] < t_max_[1];
+    const bool xy_first = (x_first ? t_max_[0] : t_max_[1]) < t_max_[2];
+    const bool along[3] = {x_first && xy_first, !x_first && xy_first, !xy_first};
+    for (int a = 0; a < 3; ++a) {
+      current_.k[a] = static_cast<octomap::key_type>(current_.k[a] + (along[a] ? step_[a] : 0));
+      t_max_[a] += along[a] ? t_delta_[a] : 0.0;
+    }
     // As computeRayKeys: the walk ends on the end voxel, or, when discretisation
     // errors step past it, once the ray's length is exceeded; the end voxel closes it.
     if (current_ == end_ || std::min(std::min(t_max_[0], t_max_[1]), t_max_[2]) > length_) {
@@ -134,20 +137,28 @@ class OffsetWalk {
   octomap::OcTreeKey current_;
 };
 
-/// -log p(free) = log(1 + exp(l)) of an element with occupancy log-odds l, remembering
-/// the last value: consecutive leaves along a ray mostly share theirs.
+/// -log p(free) = log(1 + exp(l)) of an element with occupancy log-odds l, remembered
+/// for the values met lately: a map holds few distinct ones. Direct-mapped.
 class LogOccupiedRatio {
  public:
   double operator()(double occupancy) {
-    if (occupancy != last_occupancy_) {
-      last_occupancy_ = occupancy;
-      last_ = std::log1p(std::exp(occupancy));
+    uint64_t bits;
+    std::memcpy(&bits, &occupancy, sizeof bits);
+    Entry& e = entries_[(bits * 0x9E3779B97F4A7C15ull) >> (64 - kBits)];
+    if (!(e.occupancy == occupancy)) {
+      e.occupancy = occupancy;
+      e.value = std::log1p(std::exp(occupancy));
     }
-    return last_;
+    return e.value;
   }
 
  private:
-  double last_occupancy_ = std::numeric_limits<double>::quiet_NaN(), last_ = 0.0;
+  static constexpr int kBits = 6;
+  struct Entry {
+    double occupancy = std::numeric_limits<double>::quiet_NaN();  ///< NaN: empty
+    double value = 0.0;
+  };
+  std::array<Entry, 1u << kBits> entries_;
 };
 
 /// SRLE runs along the elements of `walk` (Def. 3): one lookup per leaf or unknown
@@ -156,14 +167,19 @@ class LogOccupiedRatio {
 template <class Walk>
 SrleRay runsAlong(const SemanticOcTree& tree, double prior_occupancy, double log_free_limit, Walk& walk,
                   std::vector<octomap::OcTreeKey>* element_keys) {
-  // Collected here and copied once: a ray's vector allocated at its final size.
-  thread_local const std::unique_ptr<std::vector<SrleRun>> scratch = std::make_unique<std::vector<SrleRun>>();
-  std::vector<SrleRun>& runs = *scratch;
-  runs.clear();
-  SrleRay ray;
+  // Kept between rays. The ray is built here and copied once: its vector allocated at
+  // the final size.
+  struct Scratch {
+    SrleRay ray;
+    LogOccupiedRatio log_occupied_ratio;
+  };
+  thread_local const std::unique_ptr<Scratch> scratch = std::make_unique<Scratch>();
+  SrleRay& ray = scratch->ray;
+  LogOccupiedRatio& log_occupied_ratio = scratch->log_occupied_ratio;
+  ray.runs.clear();
+  ray.elements = 0;
   const unsigned max_depth = tree.getTreeDepth();
   LeafFinder leaves(tree);
-  LogOccupiedRatio log_occupied_ratio;
   const bool stops = log_free_limit > -std::numeric_limits<double>::infinity();
   double log_free = 0.0;
   bool more = true;
@@ -185,18 +201,12 @@ SrleRay runsAlong(const SemanticOcTree& tree, double prior_occupancy, double log
       ++width;
       more = walk.next();
     } while (more && inCube(walk.key()));
-    const SemanticLogOdds* h = node ? &node->semantics() : &tree.prior();
-    if (!runs.empty() && sameLogOdds(*runs.back().log_odds, *h))
-      runs.back().width += width;
-    else
-      runs.push_back({width, h});
-    ray.elements += width;
+    ray.append(width, node ? &node->semantics() : &tree.prior());
     // log p(free) = -log(1 + exp(occupancy log-odds)) per element; a leaf's value is
     // its occupancy log-odds.
     if (stops) log_free -= width * log_occupied_ratio(node ? node->getLogOdds() : prior_occupancy);
   }
-  ray.runs.assign(runs.begin(), runs.end());
-  return ray;
+  return ray;  // a copy
 }
 
 }  // namespace

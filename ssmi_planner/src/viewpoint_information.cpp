@@ -117,9 +117,12 @@ double ViewpointInformation::lookUp(int x, int y, int r) {
 void ViewpointInformation::computePlanar(int x, int y, std::vector<float>& values) {
   // Every direction once; each orientation sums those in its field of view.
   thread_local std::vector<double> ray_values;
+  thread_local SrleRay ray;  // its storage reused
   ray_values.resize(planar_rays_.size());
-  for (size_t j = 0; j < planar_rays_.size(); ++j)
-    ray_values[j] = rayValue(planar_map_->cast(x, y, planar_rays_[j], TrajectoryInformation::kLogFreeLimit));
+  for (size_t j = 0; j < planar_rays_.size(); ++j) {
+    planar_map_->cast(x, y, planar_rays_[j], TrajectoryInformation::kLogFreeLimit, ray);
+    ray_values[j] = rayValue(ray);
+  }
   for (int r = 0; r < num_orientations_; ++r) {
     double sum = 0.0;
     for (int j : planar_windows_[r]) sum += ray_values[j];

@@ -36,6 +36,8 @@ class PlanarSemanticMap {
   /// cells merged, stopped once p(free) of the cells so far drops below
   /// exp(log_free_limit) (as SrleRayCaster::setLogFreeLimit).
   SrleRay cast(int x, int y, const PlanarRay& ray, double log_free_limit) const;
+  /// The same into `out`, reusing its storage.
+  void cast(int x, int y, const PlanarRay& ray, double log_free_limit, SrleRay& out) const;
 
  private:
   int width_ = 0, height_ = 0;

@@ -27,6 +27,21 @@ struct SrleRay {
   int elements = 0;  ///< N: finest voxels along the ray (the sum of the widths)
 
   int numRuns() const { return static_cast<int>(runs.size()); }  ///< Q
+
+  /// Adds `width` elements of log-odds `h` at the far end: to the last run when its
+  /// log-odds equal h (Def. 3), else as a new run.
+  void append(int width, const SemanticLogOdds* h) {
+    elements += width;
+    if (!runs.empty()) {
+      // operator== with its cheap tests first: neighbouring leaves mostly differ there.
+      const SemanticLogOdds& last = *runs.back().log_odds;
+      if (&last == h || (last.size() == h->size() && last.others() == h->others() && last == *h)) {
+        runs.back().width += width;
+        return;
+      }
+    }
+    runs.push_back({width, h});
+  }
 };
 
 /// A ray cast once, as the key offsets of its elements from its origin voxel. Added
