@@ -232,10 +232,12 @@ class ClosedForm {
       return c.p[i] > 0.0 ? rho_free * c.p[i] * ((c.f_hit[i] + beta_free_) * s1 + c.f_miss * s2) : 0.0;
     };
     const double others = rhoTheta(c.size);
-    size_t index[kMaxStored];
-    for (int i = 0; i < c.size; ++i) index[i] = indexOf((*r.log_odds)[i].class_id);
     theta_.assign(stored_.size(), others);
-    for (int i = 0; i < c.size; ++i) theta_[index[i]] = rhoTheta(i);
+    for (int i = 0; i < c.size; ++i) {
+      const size_t j = indexOf((*r.log_odds)[i].class_id);
+      if (j == theta_.size()) theta_.push_back(0.0);  // a class first stored here
+      theta_[j] = rhoTheta(i);
+    }
     for (size_t j = 0; j < stored_.size(); ++j) information_[j] += theta_[j];
     others_information_ += others;
     beta_free_ += r.width * c.f_miss;
