@@ -155,7 +155,7 @@ class CellTermsCache {
   }
 
   SemanticModel model_;
-  uint64_t epoch_ = 0;
+  uint64_t epoch_ = 1;  ///< slots of other epochs are empty
   std::vector<Slot> slots_ = std::vector<Slot>(size_t{1} << kBits);
 };
 

@@ -28,7 +28,9 @@ double logRatio(const LogOddsIncrement& phi, const SemanticLogOdds& h, int num_c
 /// SSMI of one ray in closed form over its SRLE runs, Prop. 3 with the recursions
 /// (4.11) and Theta as derived in Appendix C (eq. C.3-C.5: the elements before the
 /// hit inside a run are observed free, f(phi- - chi_0, chi)). O(Q) per class; the
-/// classes no run stores are summed at once.
+/// classes no run stores are summed at once. Keeps per-cell terms between calls, per
+/// thread. Throws std::invalid_argument for a cell that stores more than
+/// SemanticModel::kMaxStoredClasses classes.
 double rayInformation(const SrleRay& ray, const SemanticModel& model);
 
 /// The same by Prop. 2, element by element with the full (K+1)-vectors of the
