@@ -1,14 +1,15 @@
 #include "ssmi_planner/srle_ray.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstring>
 #include <limits>
+#include <memory>
 
 namespace roam {
 namespace {
 
-/// The deepest node covering `key` and its depth; nullptr with the depth of the
-/// unknown cube when the key lies in unknown space.
 /// Finds the deepest node covering a key, starting from the deepest ancestor it
 /// shares with the previous lookup: consecutive cubes along a ray are neighbours, so
 /// most lookups descend only a few levels.
@@ -26,11 +27,7 @@ class LeafFinder {
     // Depth of the deepest cube holding both this key and the previous one.
     unsigned differing = 0;
     for (int a = 0; a < 3; ++a) differing |= static_cast<unsigned>(key.k[a] ^ last_.k[a]);
-    unsigned common = max_depth_;
-    while (differing) {
-      differing >>= 1;
-      --common;
-    }
+    const unsigned common = max_depth_ - (differing ? 32 - __builtin_clz(differing) : 0);
     depth = std::min(common, last_depth_);
     const SemanticOcTreeNode* node = path_[depth];
     last_ = key;
@@ -84,9 +81,16 @@ class ElementWalk {
   /// Moves to the next element; false after the end voxel.
   bool next() {
     if (last_) return false;
-    const int dim = t_max_[0] < t_max_[1] ? (t_max_[0] < t_max_[2] ? 0 : 2) : (t_max_[1] < t_max_[2] ? 1 : 2);
-    current_[dim] += step_[dim];
-    t_max_[dim] += t_delta_[dim];
+    // Along the axis whose border comes first (ties as computeRayKeys breaks them),
+    // selected without branches: which axis it is follows no pattern a branch
+    // predictor could learn. Adding 0 leaves the others unchanged.
+    const bool x_first = t_max_[0] < t_max_[1];
+    const bool xy_first = (x_first ? t_max_[0] : t_max_[1]) < t_max_[2];
+    const bool along[3] = {x_first && xy_first, !x_first && xy_first, !xy_first};
+    for (int a = 0; a < 3; ++a) {
+      current_.k[a] = static_cast<octomap::key_type>(current_.k[a] + (along[a] ? step_[a] : 0));
+      t_max_[a] += along[a] ? t_delta_[a] : 0.0;
+    }
     // As computeRayKeys: the walk ends on the end voxel, or, when discretisation
     // errors step past it, once the ray's length is exceeded; the end voxel closes it.
     if (current_ == end_ || std::min(std::min(t_max_[0], t_max_[1]), t_max_[2]) > length_) {
@@ -133,15 +137,50 @@ class OffsetWalk {
   octomap::OcTreeKey current_;
 };
 
+/// -log p(free) = log(1 + exp(l)) of an element with occupancy log-odds l, remembered
+/// for the values met lately: a map holds few distinct ones. Direct-mapped.
+class LogOccupiedRatio {
+ public:
+  double operator()(double occupancy) {
+    uint64_t bits;
+    std::memcpy(&bits, &occupancy, sizeof bits);
+    Entry& e = entries_[(bits * 0x9E3779B97F4A7C15ull) >> (64 - kBits)];
+    if (!(e.occupancy == occupancy)) {
+      e.occupancy = occupancy;
+      e.value = std::log1p(std::exp(occupancy));
+    }
+    return e.value;
+  }
+
+ private:
+  static constexpr int kBits = 6;
+  struct Entry {
+    double occupancy = std::numeric_limits<double>::quiet_NaN();  ///< NaN: empty
+    double value = 0.0;
+  };
+  std::array<Entry, 1u << kBits> entries_;
+};
+
 /// SRLE runs along the elements of `walk` (Def. 3): one lookup per leaf or unknown
 /// cube, equal consecutive leaves merged, stopped once p(free) of the elements so far
 /// falls below exp(log_free_limit).
 template <class Walk>
 SrleRay runsAlong(const SemanticOcTree& tree, double prior_occupancy, double log_free_limit, Walk& walk,
                   std::vector<octomap::OcTreeKey>* element_keys) {
-  SrleRay ray;
+  // Kept between rays. The ray is built here and copied once: its vector allocated at
+  // the final size.
+  struct Scratch {
+    SrleRay ray;
+    LogOccupiedRatio log_occupied_ratio;
+  };
+  thread_local const std::unique_ptr<Scratch> scratch = std::make_unique<Scratch>();
+  SrleRay& ray = scratch->ray;
+  LogOccupiedRatio& log_occupied_ratio = scratch->log_occupied_ratio;
+  ray.runs.clear();
+  ray.elements = 0;
   const unsigned max_depth = tree.getTreeDepth();
   LeafFinder leaves(tree);
+  const bool stops = log_free_limit > -std::numeric_limits<double>::infinity();
   double log_free = 0.0;
   bool more = true;
   while (more && log_free >= log_free_limit) {
@@ -162,20 +201,12 @@ SrleRay runsAlong(const SemanticOcTree& tree, double prior_occupancy, double log
       ++width;
       more = walk.next();
     } while (more && inCube(walk.key()));
-    const SemanticLogOdds* h = node ? &node->semantics() : &tree.prior();
-    if (!ray.runs.empty() && (ray.runs.back().log_odds == h || *ray.runs.back().log_odds == *h))
-      ray.runs.back().width += width;
-    else
-      ray.runs.push_back({width, h});
-    ray.elements += width;
+    ray.append(width, node ? &node->semantics() : &tree.prior());
     // log p(free) = -log(1 + exp(occupancy log-odds)) per element; a leaf's value is
     // its occupancy log-odds.
-    if (log_free_limit > -std::numeric_limits<double>::infinity()) {
-      const double occupancy = node ? node->getLogOdds() : prior_occupancy;
-      log_free -= width * std::log1p(std::exp(occupancy));
-    }
+    if (stops) log_free -= width * log_occupied_ratio(node ? node->getLogOdds() : prior_occupancy);
   }
-  return ray;
+  return ray;  // a copy
 }
 
 }  // namespace
