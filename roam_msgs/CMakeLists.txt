@@ -5,8 +5,12 @@
 add_message_files(FILES
   FollowerStatus.msg
   GroundTruthMetrics.msg
+  LedgerEntryMessage.msg
+  LedgerMessage.msg
   MapStats.msg
+  RobotPoseMessage.msg
   SemanticOctomap.msg
+  TeamPlanMessage.msg
 )
 add_service_files(FILES
   BoundingBoxQuery.srv

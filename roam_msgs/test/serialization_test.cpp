@@ -2,9 +2,12 @@
 // come back unchanged and the wire size must be the one the .msg definition implies.
 #include <roam/BoundingBoxQuery.h>
 #include <roam/GetSemanticOctomap.h>
+#include <roam/LedgerMessage.h>
 #include <roam/LoadMap.h>
 #include <roam/SaveMap.h>
+#include <roam/RobotPoseMessage.h>
 #include <roam/SemanticOctomap.h>
+#include <roam/TeamPlanMessage.h>
 
 #include "expect_same_map.h"
 
@@ -165,6 +168,57 @@ TEST(BoundingBoxQuerySrv, RequestRoundTrip) {
   const roam::BoundingBoxQuery::Response back = roundTrip(response, &wire);
   EXPECT_FALSE(back.success);
   EXPECT_EQ(back.message, "min > max");
+}
+
+// The consensus node's messages (roam/Consensus): fixed-size fields, no padding, so the
+// wire size is exactly what the .msg definitions imply.
+TEST(ConsensusMsgs, TeamPlanRoundTrip) {
+  roam::TeamPlanMessage sent;
+  sent.header.frame_id = "world";
+  sent.robot_id = "robot3";
+  sent.round = 0x0102030405060708ull;
+  sent.iteration = 19;
+  sent.robots = 2;
+  sent.horizon = 3;
+  sent.poses.resize(6);
+  for (size_t i = 0; i < sent.poses.size(); ++i) {
+    sent.poses[i].position.x = 0.5 * i;
+    sent.poses[i].orientation.w = 1.0;
+  }
+  std::vector<uint8_t> wire;
+  const roam::TeamPlanMessage got = roundTrip(sent, &wire);
+  // Header, robot_id, uint64, 3 x uint32, Pose[] (length + 7 float64 each).
+  EXPECT_EQ(wire.size(), 4u + 8u + wireSize("world") + wireSize("robot3") + 8u + 12u + 4u + 6u * 56u);
+  EXPECT_EQ(got.round, sent.round);
+  EXPECT_EQ(got.iteration, 19u);
+  ASSERT_EQ(got.poses.size(), 6u);
+  EXPECT_EQ(got.poses[5].position.x, 2.5);
+  EXPECT_EQ(got.poses[5].orientation.w, 1.0);
+}
+
+TEST(ConsensusMsgs, LedgerAndPoseRoundTrip) {
+  roam::LedgerMessage sent;
+  sent.robot_id = "robot1";
+  sent.entries.resize(3);
+  sent.entries[2].epoch = 0xFFFFFFFFFFFFFFF0ull;
+  sent.entries[2].sequence = 41;
+  sent.entries[2].round = 7;
+  sent.entries[2].status = roam::LedgerEntryMessage::PLANNING;
+  std::vector<uint8_t> wire;
+  const roam::LedgerMessage got = roundTrip(sent, &wire);
+  EXPECT_EQ(wire.size(), 4u + 8u + wireSize("") + wireSize("robot1") + 4u + 3u * 25u);
+  ASSERT_EQ(got.entries.size(), 3u);
+  EXPECT_EQ(got.entries[2].epoch, sent.entries[2].epoch);
+  EXPECT_EQ(got.entries[2].sequence, 41u);
+  EXPECT_EQ(got.entries[2].round, 7u);
+  EXPECT_EQ(got.entries[2].status, roam::LedgerEntryMessage::PLANNING);
+
+  roam::RobotPoseMessage pose;
+  pose.robot_id = "robot2";
+  pose.pose.position.y = -3.25;
+  const roam::RobotPoseMessage back = roundTrip(pose, &wire);
+  EXPECT_EQ(wire.size(), 4u + 8u + wireSize("") + wireSize("robot2") + 56u);
+  EXPECT_EQ(back.pose.position.y, -3.25);
 }
 
 }  // namespace

@@ -1,0 +1,8 @@
+# A robot's view of the planning ledger (Alg. 8), sent every t_p^pub on roam/ledger_out.
+
+# Stamp of the publication (a heartbeat: the sender's own sequence grows with each).
+std_msgs/Header header
+# The sender, e.g. "robot1".
+string robot_id
+# One entry per robot of the team, in the team order of the team configuration.
+LedgerEntryMessage[] entries
