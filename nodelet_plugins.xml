@@ -17,6 +17,11 @@
     <description>Pure pursuit along planned_path to cmd_vel for a differential drive, with A* re-planning around newly mapped obstacles; reports follower_status.</description>
   </class>
 </library>
+<library path="lib/libroam_consensus_nodelets">
+  <class name="roam/Consensus" type="roam::ConsensusNodelet" base_class_type="nodelet::Nodelet">
+    <description>The robot's network edge (Ch. 6): sends its map, team plan, ledger and pose to its neighbours and receives theirs (team ids and sizes checked), runs map consensus (Alg. 6) into the team map (team_octomap), the ledger (Alg. 8) and team planning (Alg. 7), and publishes its own row as planned_path.</description>
+  </class>
+</library>
 <library path="lib/libroam_sim_nodelets">
   <class name="roam/SimRobot" type="roam::SimRobotNodelet" base_class_type="nodelet::Nodelet">
     <description>One simulated robot: a labelled voxel world, a differential drive driven by cmd_vel, odom, tf, ground truth and an RGB-D-semantic camera (depth, labels, RGB with AprilTag, camera_info).</description>

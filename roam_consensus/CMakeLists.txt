@@ -17,6 +17,8 @@ add_library(roam_consensus
   src/viewpoint_gradient.cpp
   src/frontier_team_plan.cpp
   src/ledger.cpp
+  src/planning_mode.cpp
+  src/message_gate.cpp
 )
 target_include_directories(roam_consensus PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(roam_consensus PUBLIC roam_viewpoint_optimizer)
@@ -32,6 +34,7 @@ if(CATKIN_ENABLE_TESTING)
     test_map_exchange
     test_team_plan
     test_ledger
+    test_network_edge
   )
   foreach(t ${roam_consensus_tests})
     catkin_add_gtest(${t} test/${t}.cpp)
@@ -46,3 +49,19 @@ add_executable(bench_consensus tools/bench_consensus.cpp)
 target_link_libraries(bench_consensus roam_consensus)
 set_target_properties(bench_consensus PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
 install(TARGETS bench_consensus RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+
+# --- ROS: parameters and message conversions, and the nodelet roam/Consensus
+# (nodelet_plugins.xml; launch/team_sim.launch) ---
+add_library(roam_consensus_ros
+  src/ros/consensus_params.cpp
+  src/ros/consensus_messages.cpp
+)
+target_include_directories(roam_consensus_ros PUBLIC ${catkin_INCLUDE_DIRS})
+target_link_libraries(roam_consensus_ros PUBLIC roam_consensus roam_semantic_octomap_ros ${catkin_LIBRARIES})
+add_dependencies(roam_consensus_ros ${roam_EXPORTED_TARGETS})
+
+add_library(roam_consensus_nodelets src/ros/consensus_nodelet.cpp)
+target_link_libraries(roam_consensus_nodelets roam_consensus_ros roam_ssmi_planner_ros)
+install(TARGETS roam_consensus_ros roam_consensus_nodelets
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})

@@ -1,0 +1,57 @@
+#ifndef ROAM_CONSENSUS_ROS_CONSENSUS_PARAMS_H
+#define ROAM_CONSENSUS_ROS_CONSENSUS_PARAMS_H
+
+#include <ros/node_handle.h>
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "roam_consensus/communication_graph.h"
+#include "roam_consensus/ledger.h"
+#include "roam_consensus/map_consensus.h"
+#include "roam_consensus/map_sender.h"
+#include "roam_consensus/planning_mode.h"
+#include "roam_consensus/team_plan_consensus.h"
+
+namespace roam {
+
+/// Everything roam/Consensus reads from its private parameters (config/team_*.yaml);
+/// defaults are Table 6.1's (the library's option structs) and the node's own below.
+struct ConsensusNodeOptions {
+  std::vector<std::string> robots;  ///< ~robots: the team, in team order
+  std::string robot_id;             ///< ~robot_id (default: the namespace)
+  int self = 0;                     ///< index of robot_id in robots
+  Topology topology = Topology::kFull;
+  PlanningMode mode = PlanningMode::kCollaborative;
+  MapConsensusOptions map;
+  MapSenderOptions sender;
+  TeamPlanOptions plan;  ///< with the mode applied
+  LedgerOptions ledger;
+  int horizon = 5;                     ///< T
+  double map_publish_period = 5.0;     ///< [s] t_m^pub
+  double map_integrate_period = 5.0;   ///< [s] t_m^int
+  double plan_publish_period = 1.0;    ///< [s] t_p^pub: ledger and pose
+  double plan_iteration_period = 0.2;  ///< [s] between Alg. 7 iterations (each one's plan is broadcast)
+  double plan_timeout = 30.0;          ///< [s] a plan still executing after this counts as finished
+  size_t max_map_bytes = 8u << 20;     ///< larger map messages are dropped
+  size_t max_message_bytes = 64u << 10;  ///< larger plan, ledger and pose messages are dropped
+  std::string peer_prefix = "/";       ///< peer j's topics are <peer_prefix><j>/roam/...
+  std::string world_frame = "world";
+  std::string base_frame;    ///< default <robot_id>/base_link
+  std::string camera_frame;  ///< default <robot_id>/camera
+};
+
+/// Reads and checks ~robots, ~robot_id, ~topology, ~mode, ~map_local_step,
+/// ~map_consensus_step, ~map_gradient_step, ~map_min_change, ~map_full_period,
+/// ~plan_consensus_step, ~plan_gradient_step, ~overlap_weight, ~overlap_distance,
+/// ~gamma, ~plan_iterations, ~plan_max_step, ~horizon, ~ready_fraction,
+/// ~silence_timeout, ~map_publish_period, ~map_integrate_period, ~plan_publish_period,
+/// ~plan_iteration_period, ~plan_timeout, ~max_map_bytes, ~max_message_bytes,
+/// ~peer_prefix, ~world_frame, ~base_frame, ~camera_frame. Throws
+/// std::invalid_argument naming the parameter. `ns_robot_id`: the default robot id.
+ConsensusNodeOptions consensusOptionsFromRos(const ros::NodeHandle& private_nh, const std::string& ns_robot_id);
+
+}  // namespace roam
+
+#endif

@@ -1,0 +1,117 @@
+#include "roam_consensus/ros/consensus_messages.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "semantic_octomap/map_codec.h"
+
+namespace roam {
+
+geometry_msgs::Pose poseToMsg(const Eigen::Isometry3d& pose) {
+  geometry_msgs::Pose msg;
+  msg.position.x = pose.translation().x();
+  msg.position.y = pose.translation().y();
+  msg.position.z = pose.translation().z();
+  const Eigen::Quaterniond q(pose.linear());
+  msg.orientation.x = q.x();
+  msg.orientation.y = q.y();
+  msg.orientation.z = q.z();
+  msg.orientation.w = q.w();
+  return msg;
+}
+
+Eigen::Isometry3d poseFromMsg(const geometry_msgs::Pose& msg) {
+  const Eigen::Vector3d p(msg.position.x, msg.position.y, msg.position.z);
+  Eigen::Quaterniond q(msg.orientation.w, msg.orientation.x, msg.orientation.y, msg.orientation.z);
+  if (!p.allFinite() || !q.coeffs().allFinite()) throw std::runtime_error("a pose is not finite");
+  const double norm = q.norm();
+  if (!(norm > 0.9 && norm < 1.1))
+    throw std::runtime_error("a pose's quaternion has length " + std::to_string(norm) + ", not 1");
+  q.normalize();
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.linear() = q.toRotationMatrix();
+  pose.translation() = p;
+  return pose;
+}
+
+roam::TeamPlanMessage planToMsg(const TeamPlan& plan, const std::string& robot_id, uint64_t round, int iteration) {
+  roam::TeamPlanMessage msg;
+  msg.robot_id = robot_id;
+  msg.round = round;
+  msg.iteration = static_cast<uint32_t>(iteration);
+  msg.robots = static_cast<uint32_t>(plan.robots());
+  msg.horizon = static_cast<uint32_t>(plan.horizon());
+  msg.poses.reserve(plan.poses().size());
+  for (const Eigen::Isometry3d& pose : plan.poses()) msg.poses.push_back(poseToMsg(pose));
+  return msg;
+}
+
+TeamPlan planFromMsg(const roam::TeamPlanMessage& msg, int robots, int horizon) {
+  if (msg.robots != static_cast<uint32_t>(robots) || msg.horizon != static_cast<uint32_t>(horizon))
+    throw std::runtime_error("a plan of " + std::to_string(msg.robots) + " x " + std::to_string(msg.horizon) +
+                             " poses, expected " + std::to_string(robots) + " x " + std::to_string(horizon));
+  if (msg.poses.size() != static_cast<size_t>(robots) * horizon)
+    throw std::runtime_error("a plan declares " + std::to_string(robots) + " x " + std::to_string(horizon) +
+                             " poses but holds " + std::to_string(msg.poses.size()));
+  if (msg.round == 0) throw std::runtime_error("a plan of round 0 (rounds start at 1)");
+  TeamPlan plan(robots, horizon);
+  for (size_t i = 0; i < msg.poses.size(); ++i) plan.poses()[i] = poseFromMsg(msg.poses[i]);
+  return plan;
+}
+
+roam::LedgerMessage ledgerToMsg(const std::vector<LedgerEntry>& entries, const std::string& robot_id) {
+  roam::LedgerMessage msg;
+  msg.robot_id = robot_id;
+  msg.entries.resize(entries.size());
+  for (size_t i = 0; i < entries.size(); ++i) {
+    msg.entries[i].epoch = entries[i].epoch;
+    msg.entries[i].sequence = entries[i].sequence;
+    msg.entries[i].round = entries[i].round;
+    msg.entries[i].status = static_cast<uint8_t>(entries[i].status);
+  }
+  return msg;
+}
+
+std::vector<LedgerEntry> ledgerFromMsg(const roam::LedgerMessage& msg, int robots) {
+  if (msg.entries.size() != static_cast<size_t>(robots))
+    throw std::runtime_error("a ledger of " + std::to_string(msg.entries.size()) + " entries, expected " +
+                             std::to_string(robots));
+  std::vector<LedgerEntry> entries(msg.entries.size());
+  for (size_t i = 0; i < entries.size(); ++i) {
+    const roam::LedgerEntryMessage& m = msg.entries[i];
+    if (m.status > roam::LedgerEntryMessage::PLANNING)
+      throw std::runtime_error("a ledger entry with status " + std::to_string(m.status));
+    entries[i].epoch = m.epoch;
+    entries[i].sequence = m.sequence;
+    entries[i].round = m.round;
+    entries[i].status = static_cast<LedgerStatus>(m.status);
+  }
+  return entries;
+}
+
+roam::SemanticOctomap mapToMsg(const MapMessage& map, const SemanticOcTreeOptions& options,
+                               const std::string& robot_id) {
+  roam::SemanticOctomap msg;
+  msg.robot_id = robot_id;
+  msg.map_version = map.version;
+  msg.resolution = options.resolution;
+  msg.num_stored_classes = static_cast<uint8_t>(options.num_stored_classes);
+  msg.codec = MapCodec::kName;
+  msg.is_delta = map.delta;
+  msg.data = map.payload;
+  msg.uncompressed_size = MapCodec::declaredBodySize(msg.data);
+  return msg;
+}
+
+void checkMapMsg(const roam::SemanticOctomap& msg, const SemanticOcTreeOptions& options) {
+  if (msg.codec != MapCodec::kName)
+    throw std::runtime_error("a map in codec '" + msg.codec + "', expected '" + MapCodec::kName + "'");
+  if (!(std::fabs(msg.resolution - options.resolution) < 1e-9))
+    throw std::runtime_error("a map of resolution " + std::to_string(msg.resolution) + " m, expected " +
+                             std::to_string(options.resolution) + " m");
+  if (msg.num_stored_classes != options.num_stored_classes)
+    throw std::runtime_error("a map with K_s = " + std::to_string(msg.num_stored_classes) + ", expected " +
+                             std::to_string(options.num_stored_classes));
+}
+
+}  // namespace roam

@@ -1,0 +1,497 @@
+// roam/Consensus: the robot's network edge and its team behaviour (Ch. 6). A thin
+// adapter around roam_consensus: it sends this robot's exchanged map, plan, ledger and
+// pose on roam/{map,plan,ledger,pose}_out, receives its neighbours' (the topology of the
+// team configuration) through a MessageGate, runs map consensus (Alg. 6) every t_m^int,
+// and the ledger (Alg. 8) and team planning rounds (Alg. 7), whose own row it sends to
+// roam/PathFollower as planned_path.
+//
+// The mapper's tree stays this robot's own observations: MapConsensus needs exactly
+// that as its input (the evidence step would count neighbours' evidence again if the
+// team map were written back into it), and the mapper keeps integrating clouds without
+// ever waiting for consensus. The consensus result, the team map, is a second tree that
+// this nodelet writes under its own write lock and offers in the SharedMapDirectory as
+// "<ns>/team_octomap" (also published on team_octomap): planners and metrics read it.
+#include <diagnostic_msgs/DiagnosticArray.h>
+#include <nav_msgs/Path.h>
+#include <nodelet/nodelet.h>
+#include <pluginlib/class_list_macros.hpp>
+#include <roam/FollowerStatus.h>
+#include <roam/LedgerMessage.h>
+#include <roam/RobotPoseMessage.h>
+#include <roam/SemanticOctomap.h>
+#include <roam/TeamPlanMessage.h>
+#include <ros/ros.h>
+#include <ros/serialization.h>
+#include <tf2_eigen/tf2_eigen.h>
+#include <tf2_ros/buffer.h>
+#include <tf2_ros/transform_listener.h>
+
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "roam_consensus/bandwidth_meter.h"
+#include "roam_consensus/frontier_team_plan.h"
+#include "roam_consensus/map_consensus.h"
+#include "roam_consensus/message_gate.h"
+#include "roam_consensus/neighbour_map_buffer.h"
+#include "roam_consensus/ros/consensus_messages.h"
+#include "roam_consensus/ros/consensus_params.h"
+#include "roam_consensus/viewpoint_gradient.h"
+#include "semantic_octomap/grid_projection.h"
+#include "semantic_octomap/map_codec.h"
+#include "semantic_octomap/ros/mapping_params.h"
+#include "semantic_octomap/ros/reason_throttle.h"
+#include "semantic_octomap/ros/semantic_map_source.h"
+#include "ssmi_planner/robot_trail.h"
+#include "ssmi_planner/ros/planner_conversions.h"
+#include "ssmi_planner/ros/planner_params.h"
+#include "ssmi_planner/viewpoint_path.h"
+
+namespace roam {
+
+namespace {
+
+template <class M>
+size_t wireBytes(const M& msg) {
+  return ros::serialization::serializationLength(msg);
+}
+
+PlanarPose planar(const Eigen::Isometry3d& pose) {
+  const Eigen::Vector3d x_axis = pose.linear().col(0);
+  return {pose.translation().x(), pose.translation().y(), std::atan2(x_axis.y(), x_axis.x())};
+}
+
+}  // namespace
+
+class ConsensusNodelet : public nodelet::Nodelet {
+ public:
+  ~ConsensusNodelet() override {
+    if (team_map_) SharedMapDirectory::instance().withdraw(team_map_name_, team_map_.get());
+  }
+
+ private:
+  void onInit() override {
+    ros::NodeHandle& nh = getNodeHandle();
+    ros::NodeHandle& pnh = getPrivateNodeHandle();
+    std::string ns = nh.getNamespace();
+    while (!ns.empty() && ns.front() == '/') ns.erase(ns.begin());
+    try {
+      options_ = consensusOptionsFromRos(pnh, ns);
+      std::string mapping_node;
+      pnh.param("mapping_node", mapping_node, std::string("semantic_mapping"));
+      const ros::NodeHandle mapper(nh, mapping_node);
+      map_options_ = mapOptionsFromRos(mapper);
+      projection_ = projectionFromRos(mapper, map_options_.palette);
+      exploration_ = supervisorOptionsFromRos(pnh);
+      pattern_ = sensorPatternFromRos(pnh);
+      path_options_ = viewpointPathOptionsFromRos(pnh);
+    } catch (const std::invalid_argument& e) {
+      NODELET_FATAL("%s", e.what());
+      throw;
+    }
+    const int team_size = static_cast<int>(options_.robots.size());
+    const CommunicationGraph graph = CommunicationGraph::make(options_.topology, team_size);
+    gate_ = std::make_unique<MessageGate>(options_.robots, options_.self);
+    consensus_ = std::make_unique<MapConsensus>(options_.map, map_options_, graph, options_.self);
+    sender_ = std::make_unique<MapSender>(map_options_, options_.sender);
+    received_ = std::make_unique<NeighbourMapBuffer>(map_options_);
+    exchanged_ = std::make_unique<SemanticOcTree>(map_options_);
+    planner_ = std::make_unique<TeamPlanConsensus>(options_.plan, graph, options_.self, options_.horizon);
+    const double now = clock();
+    const auto epoch = std::chrono::duration_cast<std::chrono::nanoseconds>(
+        std::chrono::system_clock::now().time_since_epoch());
+    ledger_ = std::make_unique<Ledger>(options_.ledger, team_size, options_.self, epoch.count(), now);
+    meter_ = std::make_unique<BandwidthMeter>(now);
+    ViewpointOptimizerOptions viewpoints = teamViewpointOptions();
+    viewpoints.information.band = projection_;
+    optimizer_ = std::make_unique<ViewpointOptimizer>(viewpoints);
+    trail_ = std::make_unique<RobotTrail>(exploration_.footprint_radius);
+    team_poses_.resize(team_size);
+    phi_.assign(team_size, std::nullopt);
+
+    own_map_ = std::make_unique<SemanticMapSource>(nh, "semantic_octomap", map_options_);
+    team_map_ = std::make_shared<SharedSemanticMap>(std::make_unique<SemanticOcTree>(map_options_));
+    team_map_name_ = nh.resolveName("team_octomap");
+    SharedMapDirectory::instance().offer(team_map_name_, team_map_);
+    tf_listener_ = std::make_unique<tf2_ros::TransformListener>(tf_buffer_, nh);
+
+    map_pub_ = nh.advertise<roam::SemanticOctomap>("roam/map_out", 2);
+    plan_pub_ = nh.advertise<roam::TeamPlanMessage>("roam/plan_out", 5);
+    ledger_pub_ = nh.advertise<roam::LedgerMessage>("roam/ledger_out", 5);
+    pose_pub_ = nh.advertise<roam::RobotPoseMessage>("roam/pose_out", 5);
+    team_map_pub_ = nh.advertise<roam::SemanticOctomap>("team_octomap", 1, true);
+    path_pub_ = nh.advertise<nav_msgs::Path>("planned_path", 1, true);
+    stats_pub_ = nh.advertise<diagnostic_msgs::DiagnosticArray>("consensus_stats", 1, true);
+    subscribeNeighbours(nh, graph);
+    status_sub_ = nh.subscribe("follower_status", 5, &ConsensusNodelet::onFollowerStatus, this);
+
+    map_publish_timer_ = nh.createWallTimer(ros::WallDuration(options_.map_publish_period),
+                                            &ConsensusNodelet::onMapPublish, this);
+    map_integrate_timer_ = nh.createWallTimer(ros::WallDuration(options_.map_integrate_period),
+                                              &ConsensusNodelet::onMapIntegrate, this);
+    ledger_timer_ = nh.createWallTimer(ros::WallDuration(options_.plan_publish_period),
+                                       &ConsensusNodelet::onLedger, this);
+    iteration_timer_ = nh.createWallTimer(ros::WallDuration(options_.plan_iteration_period),
+                                          &ConsensusNodelet::onPlanIteration, this);
+    stats_timer_ = nh.createWallTimer(ros::WallDuration(1.0), &ConsensusNodelet::onStats, this);
+    NODELET_INFO("consensus of '%s' (robot %d of %d, %zu neighbours): mode %s, eps_m %.3g, eps_p %.3g, "
+                 "gamma_q %.3g, k_p %d, T %d; team map '%s'",
+                 options_.robot_id.c_str(), options_.self, team_size, graph.neighbours(options_.self).size(),
+                 modeName().c_str(), options_.map.consensus_step, options_.plan.consensus_step,
+                 options_.plan.overlap_weight, options_.plan.iterations, options_.horizon, team_map_name_.c_str());
+  }
+
+  std::string modeName() const {
+    switch (options_.mode) {
+      case PlanningMode::kCollaborative: return "collaborative";
+      case PlanningMode::kEgocentric: return "egocentric";
+      case PlanningMode::kFrontier: return "frontier";
+    }
+    return "";
+  }
+
+  static double clock() { return ros::WallTime::now().toSec(); }
+  int teamSize() const { return static_cast<int>(options_.robots.size()); }
+
+  /// Peer j's topics, <peer_prefix><j>/roam/*: on one master its namespace, across
+  /// masters what roam_peer_sync or fkie master_sync make of them.
+  void subscribeNeighbours(ros::NodeHandle& nh, const CommunicationGraph& graph) {
+    for (const int j : graph.neighbours(options_.self)) {
+      const std::string id = options_.robots[j];
+      const std::string prefix = options_.peer_prefix + id + "/roam/";
+      peer_subs_.push_back(nh.subscribe<roam::SemanticOctomap>(
+          prefix + "map_out", 2, [this, id](const roam::SemanticOctomapConstPtr& m) { onPeerMap(id, *m); }));
+      peer_subs_.push_back(nh.subscribe<roam::TeamPlanMessage>(
+          prefix + "plan_out", 5, [this, id](const roam::TeamPlanMessageConstPtr& m) { onPeerPlan(id, *m); }));
+      peer_subs_.push_back(nh.subscribe<roam::LedgerMessage>(
+          prefix + "ledger_out", 5, [this, id](const roam::LedgerMessageConstPtr& m) { onPeerLedger(id, *m); }));
+      peer_subs_.push_back(nh.subscribe<roam::RobotPoseMessage>(
+          prefix + "pose_out", 5, [this, id](const roam::RobotPoseMessageConstPtr& m) { onPeerPose(id, *m); }));
+    }
+  }
+
+  // --- what the neighbours send ---------------------------------------------------------
+
+  /// The sender's team index when the gate admits the message, counting its bytes.
+  template <class M>
+  std::optional<int> admit(const char* kind, const std::string& topic_robot, const M& msg, size_t limit) {
+    const size_t bytes = wireBytes(msg);
+    meter_->received(bytes);
+    const std::optional<int> sender = gate_->admit(topic_robot, msg.robot_id, bytes, limit);
+    if (!sender) warnDropped(kind, topic_robot);
+    return sender;
+  }
+
+  void warnDropped(const char* kind, const std::string& topic_robot) {
+    if (log_throttle_.shouldLog(std::string(kind) + topic_robot + gate_->lastKind()))
+      NODELET_WARN("%s message on the topic of '%s' dropped: %s (%llu messages dropped so far)", kind,
+                   topic_robot.c_str(), gate_->lastReason().c_str(),
+                   static_cast<unsigned long long>(gate_->dropped()));
+  }
+
+  void rejectAdmitted(const char* kind, const std::string& topic_robot, const std::string& why) {
+    gate_->reject(std::string("bad ") + kind);
+    if (log_throttle_.shouldLog(std::string(kind) + topic_robot + "bad"))
+      NODELET_WARN("%s message from '%s' dropped: %s (%llu messages dropped so far)", kind, topic_robot.c_str(),
+                   why.c_str(), static_cast<unsigned long long>(gate_->dropped()));
+  }
+
+  void onPeerMap(const std::string& topic_robot, const roam::SemanticOctomap& msg) {
+    const std::optional<int> j = admit("map", topic_robot, msg, options_.max_map_bytes);
+    if (!j) return;
+    try {
+      checkMapMsg(msg, map_options_);
+      received_->receive(*j, msg.map_version, msg.data.data(), msg.data.size());
+    } catch (const std::exception& e) {
+      rejectAdmitted("map", topic_robot, e.what());
+    }
+  }
+
+  void onPeerPlan(const std::string& topic_robot, const roam::TeamPlanMessage& msg) {
+    const std::optional<int> j = admit("plan", topic_robot, msg, options_.max_message_bytes);
+    if (!j) return;
+    try {
+      if (msg.header.frame_id != options_.world_frame)
+        throw std::runtime_error("a plan in frame '" + msg.header.frame_id + "', expected '" +
+                                 options_.world_frame + "'");
+      planner_->receive(*j, msg.round, planFromMsg(msg, teamSize(), options_.horizon));
+    } catch (const std::exception& e) {
+      rejectAdmitted("plan", topic_robot, e.what());
+    }
+  }
+
+  void onPeerLedger(const std::string& topic_robot, const roam::LedgerMessage& msg) {
+    if (!admit("ledger", topic_robot, msg, options_.max_message_bytes)) return;
+    try {
+      ledger_->merge(ledgerFromMsg(msg, teamSize()), clock());
+    } catch (const std::exception& e) {
+      rejectAdmitted("ledger", topic_robot, e.what());
+    }
+  }
+
+  void onPeerPose(const std::string& topic_robot, const roam::RobotPoseMessage& msg) {
+    const std::optional<int> j = admit("pose", topic_robot, msg, options_.max_message_bytes);
+    if (!j) return;
+    try {
+      if (msg.header.frame_id != options_.world_frame)
+        throw std::runtime_error("a pose in frame '" + msg.header.frame_id + "', expected '" +
+                                 options_.world_frame + "'");
+      team_poses_[*j] = poseFromMsg(msg.pose);
+      // The ground a teammate drove over is free (its camera looks ahead, not down).
+      trail_->add(team_poses_[*j]->translation().head<2>());
+    } catch (const std::exception& e) {
+      rejectAdmitted("pose", topic_robot, e.what());
+    }
+  }
+
+  // --- map consensus (Alg. 6) -----------------------------------------------------------
+
+  /// Every t_m^pub: the exchanged map to the neighbours, as a delta of what they hold.
+  void onMapPublish(const ros::WallTimerEvent&) {
+    const std::shared_ptr<const SharedSemanticMap> own = own_map_->map();
+    if (!own) return;
+    own->read([&](const SemanticOcTree& tree) { consensus_->exchangedMap(tree, *exchanged_); });
+    roam::SemanticOctomap msg = mapToMsg(sender_->encode(*exchanged_), map_options_, options_.robot_id);
+    msg.header.stamp = ros::Time::now();
+    msg.header.frame_id = options_.world_frame;
+    meter_->sent(wireBytes(msg));
+    map_pub_.publish(msg);
+  }
+
+  /// Every t_m^int: the neighbours' maps heard since the last time into the team map.
+  /// The own tree is read under the mapper's read lock (the mapper waits for the
+  /// integration, ~tens of ms on an office), the team map written under its write lock.
+  void onMapIntegrate(const ros::WallTimerEvent&) {
+    const std::shared_ptr<const SharedSemanticMap> own = own_map_->map();
+    if (!own) return;
+    try {
+      const std::vector<NeighbourMap> fresh = received_->takeFresh();
+      const MapIntegration result = own->read([&](const SemanticOcTree& tree) {
+        MapIntegration r = consensus_->integrate(tree, fresh);
+        team_map_->write([&](SemanticOcTree& team) { consensus_->teamMap(tree, team); });
+        return r;
+      });
+      for (const auto& [j, phi] : result.discrepancy) phi_[j] = phi;
+    } catch (const std::invalid_argument& e) {
+      NODELET_ERROR("map integration failed, the team map stays: %s", e.what());
+      return;
+    }
+    if (team_map_pub_.getNumSubscribers() == 0) return;
+    roam::SemanticOctomap msg = team_map_->read([&](const SemanticOcTree& team) {
+      MapMessage full;
+      full.version = ++team_map_version_;
+      full.payload = MapCodec::encode(team, MapEncodeOptions());
+      return mapToMsg(full, map_options_, options_.robot_id);
+    });
+    msg.header.stamp = ros::Time::now();
+    msg.header.frame_id = options_.world_frame;
+    team_map_pub_.publish(msg);
+  }
+
+  // --- ledger and planning rounds (Alg. 8, Alg. 7) --------------------------------------
+
+  std::optional<Eigen::Isometry3d> lookUp(const std::string& target, const std::string& source) {
+    try {
+      return tf2::transformToEigen(tf_buffer_.lookupTransform(target, source, ros::Time(0)));
+    } catch (const tf2::TransformException& e) {
+      if (log_throttle_.shouldLog("tf " + source))
+        NODELET_WARN("no transform from '%s' to '%s' yet: %s", source.c_str(), target.c_str(), e.what());
+      return std::nullopt;
+    }
+  }
+
+  /// Every t_p^pub: pose and ledger out (a heartbeat), then Alg. 8 lines 2-7.
+  void onLedger(const ros::WallTimerEvent&) {
+    if (!mount_known_) {
+      if (const std::optional<Eigen::Isometry3d> mount = lookUp(options_.base_frame, options_.camera_frame)) {
+        exploration_.exploration.base_T_sensor = *mount;
+        mount_known_ = true;
+      }
+    }
+    const std::optional<Eigen::Isometry3d> pose = lookUp(options_.world_frame, options_.base_frame);
+    if (pose) {
+      team_poses_[options_.self] = *pose;
+      trail_->add(pose->translation().head<2>());
+      roam::RobotPoseMessage msg;
+      msg.header.stamp = ros::Time::now();
+      msg.header.frame_id = options_.world_frame;
+      msg.robot_id = options_.robot_id;
+      msg.pose = poseToMsg(*pose);
+      meter_->sent(wireBytes(msg));
+      pose_pub_.publish(msg);
+    }
+    roam::LedgerMessage ledger = ledgerToMsg(ledger_->publish(), options_.robot_id);
+    ledger.header.stamp = ros::Time::now();
+    meter_->sent(wireBytes(ledger));
+    ledger_pub_.publish(ledger);
+
+    const double now = clock();
+    if (!plan_finished_ && now - plan_sent_ > options_.plan_timeout) {
+      NODELET_INFO("plan of round %llu not finished after %.0f s: ready for the next round",
+                   static_cast<unsigned long long>(ledger_->round()), options_.plan_timeout);
+      plan_finished_ = true;
+    }
+    // CHECKREADY (line 2) needs the robot's pose and sensor to plan from.
+    const bool ready = plan_finished_ && pose && mount_known_ && own_map_->map();
+    if (const uint64_t round = ledger_->update(ready, now)) startRound(round);
+  }
+
+  /// Alg. 7 line 1 on the team map.
+  void startRound(uint64_t round) {
+    std::vector<Eigen::Isometry3d> poses;
+    for (const std::optional<Eigen::Isometry3d>& p : team_poses_)
+      poses.push_back(p ? *p : *team_poses_[options_.self]);  // an unheard robot's row starts at ours
+    const ros::WallTime start = ros::WallTime::now();
+    const TeamPlan initial = team_map_->read([&](const SemanticOcTree& team) {
+      grid_ = trail_->applyTo(projectToGrid(team, projection_));
+      if (options_.plan.iterations > 0) optimizer_->prepare(team, grid_);
+      return frontierTeamPlan(team, grid_, poses, pattern_, exploration_.exploration, options_.horizon);
+    });
+    planner_->start(round, initial);
+    NODELET_INFO("round %llu: initial team plan in %.0f ms, with %zu robots planning",
+                 static_cast<unsigned long long>(round), (ros::WallTime::now() - start).toSec() * 1e3,
+                 ledger_->participants(clock()).size());
+    publishPlan();
+    if (planner_->finished()) finishRound();
+  }
+
+  /// Alg. 7 lines 3-19, one iteration per period; each plan goes out (line 20).
+  void onPlanIteration(const ros::WallTimerEvent&) {
+    if (!ledger_->planning()) return;
+    if (!planner_->finished()) {
+      const PlanIteration it =
+          team_map_->read([&](const SemanticOcTree&) { return planner_->iterate(viewpointGradient(*optimizer_)); });
+      plan_disagreement_ = it.disagreement;
+      publishPlan();
+    }
+    if (planner_->finished()) finishRound();
+  }
+
+  void publishPlan() {
+    roam::TeamPlanMessage msg = planToMsg(planner_->plan(), options_.robot_id, planner_->round(), planner_->iteration());
+    msg.header.stamp = ros::Time::now();
+    msg.header.frame_id = options_.world_frame;
+    meter_->sent(wireBytes(msg));
+    plan_pub_.publish(msg);
+  }
+
+  /// k_p iterations done: the robot executes its own row (Sec. 6.6.1, A* between the
+  /// viewpoints); where none leads anywhere it looks around on the spot.
+  void finishRound() {
+    ledger_->finishPlanning();
+    const PlanarPose start = planar(*team_poses_[options_.self]);
+    std::vector<PlanarPose> poses = pathThroughViewpoints(grid_, start, planner_->ownTrajectory(), path_options_).poses;
+    bool moves = false;
+    for (const PlanarPose& p : poses) moves = moves || (p.position() - start.position()).norm() > map_options_.resolution;
+    if (!moves) {
+      poses.clear();
+      for (int k = 1; k <= exploration_.look_around_steps; ++k)
+        poses.push_back({start.x, start.y, wrapAngle(start.yaw + 2.0 * M_PI * k / exploration_.look_around_steps)});
+    }
+    const nav_msgs::Path path = toPathMsg(poses, options_.world_frame, ros::Time::now());
+    last_path_stamp_ = path.header.stamp;
+    plan_sent_ = clock();
+    plan_finished_ = false;
+    path_pub_.publish(path);
+    NODELET_INFO("round %llu done: %s with %zu poses", static_cast<unsigned long long>(planner_->round()),
+                 moves ? "following the own row" : "nowhere to go, looking around", poses.size());
+  }
+
+  void onFollowerStatus(const roam::FollowerStatusConstPtr& status) {
+    if (!last_path_stamp_ || status->path_stamp != *last_path_stamp_) return;
+    if (status->state == roam::FollowerStatus::REACHED || status->state == roam::FollowerStatus::BLOCKED) {
+      plan_finished_ = true;
+      last_path_stamp_.reset();
+    }
+  }
+
+  // --- statistics -----------------------------------------------------------------------
+
+  void onStats(const ros::WallTimerEvent&) {
+    const double now = clock();
+    diagnostic_msgs::DiagnosticStatus status;
+    status.name = "roam_consensus: " + options_.robot_id;
+    status.hardware_id = options_.robot_id;
+    status.level = diagnostic_msgs::DiagnosticStatus::OK;
+    status.message = ledger_->planning() ? "planning" : (plan_finished_ ? "ready" : "executing");
+    auto add = [&status](const std::string& key, const std::string& value) {
+      diagnostic_msgs::KeyValue kv;
+      kv.key = key;
+      kv.value = value;
+      status.values.push_back(kv);
+    };
+    // phi of (6.2): A_ij sum |h^j - h^i|^2 per neighbour at its last integration, and their sum.
+    double phi_map = 0.0;
+    for (size_t j = 0; j < phi_.size(); ++j) {
+      if (!phi_[j]) continue;
+      add("phi_" + options_.robots[j], std::to_string(*phi_[j]));
+      phi_map += *phi_[j];
+    }
+    add("phi_map", std::to_string(phi_map));
+    add("map_integrations", std::to_string(consensus_->iterations()));
+    add("bytes_sent", std::to_string(meter_->sentBytes()));
+    add("bytes_received", std::to_string(meter_->receivedBytes()));
+    add("bytes_sent_per_s", std::to_string(meter_->sentPerSecond(now)));
+    add("bytes_received_per_s", std::to_string(meter_->receivedPerSecond(now)));
+    add("messages_dropped", std::to_string(gate_->dropped()));
+    for (const auto& [kind, count] : gate_->droppedByKind()) add("dropped " + kind, std::to_string(count));
+    add("round", std::to_string(ledger_->round()));
+    add("plan_iteration", std::to_string(planner_->iteration()));
+    add("plan_disagreement", std::to_string(plan_disagreement_));
+    diagnostic_msgs::DiagnosticArray array;
+    array.header.stamp = ros::Time::now();
+    array.status.push_back(status);
+    stats_pub_.publish(array);
+  }
+
+  // parameters
+  ConsensusNodeOptions options_;
+  SemanticOcTreeOptions map_options_;
+  GridProjectionOptions projection_;
+  ExplorationSupervisorOptions exploration_;
+  SensorPattern pattern_;
+  ViewpointPathOptions path_options_;
+
+  // the library (all callbacks run on the nodelet's single-threaded queue)
+  std::unique_ptr<MessageGate> gate_;
+  std::unique_ptr<MapConsensus> consensus_;
+  std::unique_ptr<MapSender> sender_;
+  std::unique_ptr<NeighbourMapBuffer> received_;
+  std::unique_ptr<SemanticOcTree> exchanged_;
+  std::unique_ptr<TeamPlanConsensus> planner_;
+  std::unique_ptr<Ledger> ledger_;
+  std::unique_ptr<BandwidthMeter> meter_;
+  std::unique_ptr<ViewpointOptimizer> optimizer_;
+  std::unique_ptr<RobotTrail> trail_;
+
+  // state
+  std::shared_ptr<SharedSemanticMap> team_map_;
+  std::string team_map_name_;
+  uint64_t team_map_version_ = 0;
+  std::vector<std::optional<Eigen::Isometry3d>> team_poses_;  ///< last known, team order
+  std::vector<std::optional<double>> phi_;                    ///< per neighbour, last integration
+  OccupancyGrid2D grid_;                                      ///< the round's projected team map
+  bool mount_known_ = false;
+  bool plan_finished_ = true;  ///< not started counts as finished: ready for the first round
+  double plan_sent_ = 0.0;
+  double plan_disagreement_ = 0.0;
+  std::optional<ros::Time> last_path_stamp_;
+  ReasonThrottle log_throttle_{5.0};
+
+  // ROS
+  std::unique_ptr<SemanticMapSource> own_map_;
+  tf2_ros::Buffer tf_buffer_;
+  std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
+  ros::Publisher map_pub_, plan_pub_, ledger_pub_, pose_pub_, team_map_pub_, path_pub_, stats_pub_;
+  std::vector<ros::Subscriber> peer_subs_;
+  ros::Subscriber status_sub_;
+  ros::WallTimer map_publish_timer_, map_integrate_timer_, ledger_timer_, iteration_timer_, stats_timer_;
+};
+
+}  // namespace roam
+
+PLUGINLIB_EXPORT_CLASS(roam::ConsensusNodelet, nodelet::Nodelet)

@@ -1,0 +1,102 @@
+#include "roam_consensus/ros/consensus_params.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "semantic_octomap/ros/param_checks.h"
+
+namespace roam {
+
+namespace {
+
+/// A parameter that a library parser checks: its std::invalid_argument names the parameter.
+template <class T, class Parse>
+T parsedParam(const ros::NodeHandle& nh, const std::string& name, const std::string& value, Parse&& parse) {
+  std::string text;
+  nh.param(name, text, value);
+  try {
+    return parse(text);
+  } catch (const std::invalid_argument& e) {
+    badParam(name, e.what());
+  }
+}
+
+size_t bytesParam(const ros::NodeHandle& nh, const std::string& name, size_t value) {
+  return static_cast<size_t>(positiveParam(nh, name, static_cast<double>(value)));
+}
+
+void readTeam(const ros::NodeHandle& nh, const std::string& ns_robot_id, ConsensusNodeOptions& o) {
+  if (!nh.getParam("robots", o.robots) || o.robots.empty())
+    badParam("robots", "must list the team's robot ids (config/team_*.yaml)");
+  nh.param("robot_id", o.robot_id, ns_robot_id);
+  const auto it = std::find(o.robots.begin(), o.robots.end(), o.robot_id);
+  if (it == o.robots.end()) badParam("robots", "does not hold this robot's id '" + o.robot_id + "'");
+  o.self = static_cast<int>(it - o.robots.begin());
+  o.topology = parsedParam<Topology>(nh, "topology", "full", topologyFromString);
+  o.mode = parsedParam<PlanningMode>(nh, "mode", "collaborative", planningModeFromString);
+}
+
+void readMapConsensus(const ros::NodeHandle& nh, ConsensusNodeOptions& o) {
+  o.map.local_step = parsedParam<MapLocalStep>(nh, "map_local_step", "evidence", mapLocalStepFromString);
+  o.map.consensus_step = nonNegativeParam(nh, "map_consensus_step", o.map.consensus_step);
+  o.map.gradient_step = nonNegativeParam(nh, "map_gradient_step", o.map.gradient_step);
+  try {
+    o.map.validate();
+  } catch (const std::invalid_argument& e) {
+    badParam("map_consensus_step", e.what());
+  }
+  o.sender.delta.min_change =
+      static_cast<float>(nonNegativeParam(nh, "map_min_change", o.sender.delta.min_change));
+  o.sender.full_period = intParamAtLeast(nh, "map_full_period", o.sender.full_period, 1);
+}
+
+void readPlanning(const ros::NodeHandle& nh, ConsensusNodeOptions& o) {
+  TeamPlanOptions& p = o.plan;
+  p.consensus_step = nonNegativeParam(nh, "plan_consensus_step", p.consensus_step);
+  p.gradient_step = nonNegativeParam(nh, "plan_gradient_step", p.gradient_step);
+  p.overlap_weight = nonNegativeParam(nh, "overlap_weight", p.overlap_weight);
+  p.overlap_distance = positiveParam(nh, "overlap_distance", p.overlap_distance);
+  std::vector<double> gamma(p.gamma.data(), p.gamma.data() + 6);
+  nh.param("gamma", gamma, gamma);
+  if (gamma.size() != 6) badParam("gamma", "must hold 6 values, diag(Gamma) on [rho; theta]");
+  p.gamma = Eigen::Map<const se3::Vector6d>(gamma.data());
+  p.iterations = intParamAtLeast(nh, "plan_iterations", p.iterations, 0);
+  p.max_step = positiveParam(nh, "plan_max_step", p.max_step);
+  p = withPlanningMode(p, o.mode);
+  try {
+    p.validate();
+  } catch (const std::invalid_argument& e) {
+    badParam("plan_consensus_step", e.what());
+  }
+  o.horizon = intParamAtLeast(nh, "horizon", o.horizon, 1);
+  o.ledger.ready_fraction = positiveParam(nh, "ready_fraction", o.ledger.ready_fraction);
+  o.ledger.silence_timeout = positiveParam(nh, "silence_timeout", o.ledger.silence_timeout);
+  try {
+    o.ledger.validate();
+  } catch (const std::invalid_argument& e) {
+    badParam("ready_fraction", e.what());
+  }
+}
+
+}  // namespace
+
+ConsensusNodeOptions consensusOptionsFromRos(const ros::NodeHandle& nh, const std::string& ns_robot_id) {
+  ConsensusNodeOptions o;
+  readTeam(nh, ns_robot_id, o);
+  readMapConsensus(nh, o);
+  readPlanning(nh, o);
+  o.map_publish_period = positiveParam(nh, "map_publish_period", o.map_publish_period);
+  o.map_integrate_period = positiveParam(nh, "map_integrate_period", o.map_integrate_period);
+  o.plan_publish_period = positiveParam(nh, "plan_publish_period", o.plan_publish_period);
+  o.plan_iteration_period = positiveParam(nh, "plan_iteration_period", o.plan_iteration_period);
+  o.plan_timeout = positiveParam(nh, "plan_timeout", o.plan_timeout);
+  o.max_map_bytes = bytesParam(nh, "max_map_bytes", o.max_map_bytes);
+  o.max_message_bytes = bytesParam(nh, "max_message_bytes", o.max_message_bytes);
+  nh.param("peer_prefix", o.peer_prefix, o.peer_prefix);
+  nh.param("world_frame", o.world_frame, o.world_frame);
+  nh.param("base_frame", o.base_frame, o.robot_id + "/base_link");
+  nh.param("camera_frame", o.camera_frame, o.robot_id + "/camera");
+  return o;
+}
+
+}  // namespace roam
