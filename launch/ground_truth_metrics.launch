@@ -12,6 +12,7 @@
   <arg name="world_door_width" default="0.9" doc="[m] door openings of the office world"/>
   <arg name="class_rules" default="" doc="height rule file labelling a .bt / .ot world"/>
   <arg name="period" default="5.0" doc="[s] each robot's newest map is scored at most this often"/>
+  <arg name="map_topic" default="semantic_octomap" doc="each robot's map topic under its namespace (a team's: team_octomap)"/>
   <arg name="csv_path" default="" doc="append every evaluation to this CSV file; empty: none"/>
   <arg name="classes" doc="class palette YAML of the maps; default as in sim_robot.launch"
        default="$(eval find('roam') + '/config/classes_' + ('village' if arg('world') == 'village' else 'office') + '.yaml')"/>
@@ -28,5 +29,6 @@
     <param name="class_rules" value="$(arg class_rules)"/>
     <param name="period" value="$(arg period)"/>
     <param name="csv_path" value="$(arg csv_path)"/>
+    <param name="map_topic" value="$(arg map_topic)"/>
   </node>
 </launch>

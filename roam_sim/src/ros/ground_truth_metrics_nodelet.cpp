@@ -1,7 +1,7 @@
 // roam/GroundTruthMetrics: scores the robots' maps against the simulator's world. A thin
 // adapter around roam::sim::evaluateMap (ground_truth_metrics.h: coverage, per-class
 // precision / recall, normalised entropy; Fig. 4.8b, Sec. 6.6.2): builds the world from
-// the same ~world* parameters as roam/SimRobot, subscribes <id>/semantic_octomap for each
+// the same ~world* parameters as roam/SimRobot, subscribes <id>/~map_topic (semantic_octomap) for each
 // of ~robots, and every ~period evaluates each robot's newest map, publishing
 // <id>/ground_truth_metrics and keeping every evaluation for ~write_csv (and ~csv_path).
 //
@@ -181,7 +181,7 @@ class GroundTruthMetricsNodelet : public nodelet::Nodelet {
       Robot& r = robots_[i];
       r.metrics_pub = nh.advertise<roam::GroundTruthMetrics>(r.id + "/ground_truth_metrics", 5, true);
       r.map_sub = nh.subscribe<roam::SemanticOctomap>(
-          r.id + "/semantic_octomap", 1, [this, i](const roam::SemanticOctomapConstPtr& msg) {
+          r.id + "/" + map_topic_, 1, [this, i](const roam::SemanticOctomapConstPtr& msg) {
             std::lock_guard<std::mutex> lock(maps_mutex_);
             robots_[i].newest = msg;
           });
@@ -205,6 +205,8 @@ class GroundTruthMetricsNodelet : public nodelet::Nodelet {
       robots_.back().id = id;
     }
     period_ = positiveParam(pnh, "period", period_);
+    // A team scores its robots' team maps (roam/Consensus: team_octomap).
+    pnh.param("map_topic", map_topic_, map_topic_);
 
     options_.min_corner = pointParam(pnh, "min_corner").value_or(world_->minCorner());
     options_.max_corner = pointParam(pnh, "max_corner").value_or(world_->maxCorner());
@@ -255,13 +257,13 @@ class GroundTruthMetricsNodelet : public nodelet::Nodelet {
       record.metrics = sim::evaluateMap(*map, *world_, options_);
     } catch (const BadMap& e) {
       if (log_throttle_.shouldLog(robot.id + " " + e.reason))
-        NODELET_ERROR("map dropped: %s/semantic_octomap version %llu: %s; the previous metrics stand",
-                      robot.id.c_str(), static_cast<unsigned long long>(msg.map_version), e.what());
+        NODELET_ERROR("map dropped: %s/%s version %llu: %s; the previous metrics stand",
+                      robot.id.c_str(), map_topic_.c_str(), static_cast<unsigned long long>(msg.map_version), e.what());
       return;
     } catch (const std::invalid_argument& e) {
       if (log_throttle_.shouldLog(robot.id + " box"))
-        NODELET_ERROR("map dropped: %s/semantic_octomap version %llu cannot be evaluated in the box: %s",
-                      robot.id.c_str(), static_cast<unsigned long long>(msg.map_version), e.what());
+        NODELET_ERROR("map dropped: %s/%s version %llu cannot be evaluated in the box: %s",
+                      robot.id.c_str(), map_topic_.c_str(), static_cast<unsigned long long>(msg.map_version), e.what());
       return;
     }
     record.stamp = msg.header.stamp.toSec();
@@ -315,6 +317,7 @@ class GroundTruthMetricsNodelet : public nodelet::Nodelet {
   // parameters
   ClassPalette palette_;
   double period_ = 5.0;  ///< [s]
+  std::string map_topic_ = "semantic_octomap";  ///< each robot's map, relative to <id>/
   sim::MetricsOptions options_;
   std::unique_ptr<const sim::VoxelWorld> world_;
 
