@@ -7,6 +7,9 @@
        planner's path goes to frontier_path instead of planned_path, the optimiser refines
        it by Alg. 4 (the planner's path, chosen by `objective`, is the initial trajectory)
        and publishes planned_path through the optimised viewpoints for the follower.
+       With team_config set (a robot of a team, launch/team_sim.launch) roam/Consensus
+       replaces roam/SsmiPlanner: it exchanges maps, plans and the ledger with the
+       team (Ch. 6) and publishes planned_path, the robot's row of the team plan.
        Example: roslaunch roam explore.launch robot_id:=robot1 objective:=ssmi optimize_viewpoints:=true -->
   <arg name="robot_id" default="robot1" doc="robot namespace; frames robot_id/odom, robot_id/base_link, robot_id/camera"/>
   <arg name="classes" default="$(find roam)/config/classes_office.yaml" doc="class palette YAML"/>
@@ -18,6 +21,10 @@
   <arg name="max_linear_speed" default="0.5" doc="[m/s]"/>
   <arg name="auto_start" default="true" doc="plan by itself once map and pose are known (else call ssmi_planner/plan)"/>
   <arg name="exploration_config" default="$(find roam)/config/exploration.yaml" doc="planner and follower parameters"/>
+  <arg name="team_config" default="" doc="roam/Consensus parameters (config/team_sim.yaml); empty: one robot alone"/>
+  <arg name="team_robots" default="[robot1, robot2, robot3]" doc="with team_config: YAML list of the team's robot ids"/>
+  <arg name="team_topology" default="full" doc="with team_config: 'full', 'hierarchical' or 'ring'"/>
+  <arg name="team_mode" default="collaborative" doc="with team_config: 'collaborative', 'egocentric' or 'frontier'"/>
 
   <include file="$(find roam)/launch/mapping.launch">
     <arg name="robot_id" value="$(arg robot_id)"/>
@@ -27,7 +34,19 @@
 
   <group ns="$(arg robot_id)">
     <rosparam file="$(arg exploration_config)" command="load"/>
-    <node pkg="nodelet" type="nodelet" name="ssmi_planner" args="load roam/SsmiPlanner mapping_manager" output="screen">
+    <node if="$(eval team_config != '')" pkg="nodelet" type="nodelet" name="consensus"
+          args="load roam/Consensus mapping_manager" output="screen">
+      <rosparam file="$(arg team_config)" command="load"/>
+      <rosparam param="robots" subst_value="true">$(arg team_robots)</rosparam>
+      <param name="topology" value="$(arg team_topology)"/>
+      <param name="mode" value="$(arg team_mode)"/>
+      <param name="robot_id" value="$(arg robot_id)"/>
+      <param name="world_frame" value="$(arg world_frame)"/>
+      <param name="robot_radius" value="$(arg robot_radius)"/>
+      <param name="footprint_radius" value="$(arg footprint_radius)"/>
+    </node>
+    <node if="$(eval team_config == '')" pkg="nodelet" type="nodelet" name="ssmi_planner"
+          args="load roam/SsmiPlanner mapping_manager" output="screen">
       <param name="robot_id" value="$(arg robot_id)"/>
       <param name="world_frame" value="$(arg world_frame)"/>
       <param name="objective" value="$(arg objective)"/>

@@ -1,0 +1,54 @@
+# roam/Consensus of a simulated team (launch/team_sim.launch loads this file into every
+# robot's consensus node: /<robot_id>/consensus/...; the launch's robots and topology
+# args override the first two). Defaults in code are Table 6.1's; every value is listed.
+robots: [robot1, robot2, robot3]  # the team in team order (ids = namespaces)
+topology: full                  # "full", "hierarchical" (groups of 3 under a leader) or "ring" (Fig. 6.8)
+mode: collaborative             # "collaborative" (Alg. 7), "egocentric" (eps_p = gamma_q = 0), "frontier" (k_p = 0)
+
+# Map consensus (Alg. 6)
+map_local_step: evidence        # "evidence" (the team map a central computer would build) or "gradient" (Alg. 6 as printed)
+map_consensus_step: 0.1         # eps_m
+map_gradient_step: 1.0          # alpha_m^(k) = this / (k + 1), gradient only
+map_min_change: 0.01            # a leaf is re-sent once a class log-odds moved by more than this
+map_full_period: 12             # every 12th map message is full (late joiners, lost messages)
+map_publish_period: 5.0         # [s] t_m^pub
+map_integrate_period: 5.0       # [s] t_m^int
+
+# Team planning (Alg. 7) and the ledger (Alg. 8)
+horizon: 5                      # T
+plan_iterations: 20             # k_p
+plan_consensus_step: 0.1        # eps_p
+plan_gradient_step: 0.1         # alpha_p^(k) = this / (k + 1)
+overlap_weight: 0.01            # gamma_q of (6.16)
+overlap_distance: 20.0          # [m] d_q
+gamma: [1.0, 1.0, 1.0, 0.1, 0.1, 0.1]  # Gamma on [rho; theta]
+plan_max_step: 1.0              # [m] longest gradient step of a pose per iteration
+plan_publish_period: 1.0        # [s] t_p^pub: ledger and pose
+plan_iteration_period: 0.2      # [s] between iterations; every iteration's plan is sent
+ready_fraction: 0.4             # thresh_p
+silence_timeout: 5.0            # [s] a robot not heard of for longer is not ready, not counted
+plan_timeout: 30.0              # [s] a plan still executing after this counts as finished
+
+# The network edge
+max_map_bytes: 8388608          # larger map messages are dropped (8 MiB)
+max_message_bytes: 65536        # larger plan, ledger, pose messages are dropped
+peer_prefix: /                  # peer j's topics: <peer_prefix><j>/roam/{map,plan,ledger,pose}_out
+
+# The initial plans (Alg. 7 line 1: Alg. 3 for every robot) and the path through the
+# own row, as roam/SsmiPlanner and roam/ViewpointOptimizer (config/exploration.yaml)
+objective: ssmi
+frontier_min_cells: 5
+pose_spacing: 1.0
+terminal_cost: 1.0
+min_goal_distance: 0.8
+max_approach_distance: 8.0
+shared_near_range: 1.0
+look_around_steps: 3
+sensor_type: pinhole
+camera_width: 160
+camera_height: 120
+camera_fov: 1.5184
+pattern_columns: 32
+pattern_rows: 24
+sensor_max_range: 10.0
+max_shift: 1.0

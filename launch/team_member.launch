@@ -1,0 +1,43 @@
+<launch>
+  <!-- One robot of a simulated team (launch/team_sim.launch): roam/SimRobot at its start
+       pose (launch/sim_robot.launch) and its full stack, mapping, roam/Consensus and
+       roam/PathFollower (launch/explore.launch with team_config). -->
+  <arg name="robot_id"/>
+  <arg name="start_x"/>
+  <arg name="start_y"/>
+  <arg name="start_yaw"/>
+  <arg name="seed" doc="this robot's sensor noise"/>
+  <arg name="world"/>
+  <arg name="world_seed"/>
+  <arg name="world_size"/>
+  <arg name="world_door_width"/>
+  <arg name="footprint_radius"/>
+  <arg name="robot_radius"/>
+  <arg name="team_config"/>
+  <arg name="robots"/>
+  <arg name="topology"/>
+  <arg name="mode"/>
+
+  <include file="$(find roam)/launch/sim_robot.launch">
+    <arg name="robot_id" value="$(arg robot_id)"/>
+    <arg name="world" value="$(arg world)"/>
+    <arg name="world_seed" value="$(arg world_seed)"/>
+    <arg name="world_size" value="$(arg world_size)"/>
+    <arg name="world_door_width" value="$(arg world_door_width)"/>
+    <arg name="footprint_radius" value="$(arg footprint_radius)"/>
+    <arg name="seed" value="$(arg seed)"/>
+    <arg name="start_x" value="$(arg start_x)"/>
+    <arg name="start_y" value="$(arg start_y)"/>
+    <arg name="start_yaw" value="$(arg start_yaw)"/>
+  </include>
+  <include file="$(find roam)/launch/explore.launch">
+    <arg name="robot_id" value="$(arg robot_id)"/>
+    <arg name="classes" value="$(eval find('roam') + '/config/classes_' + ('village' if arg('world') == 'village' else 'office') + '.yaml')"/>
+    <arg name="robot_radius" value="$(arg robot_radius)"/>
+    <arg name="footprint_radius" value="$(arg footprint_radius)"/>
+    <arg name="team_config" value="$(arg team_config)"/>
+    <arg name="team_robots" value="$(arg robots)"/>
+    <arg name="team_topology" value="$(arg topology)"/>
+    <arg name="team_mode" value="$(arg mode)"/>
+  </include>
+</launch>
