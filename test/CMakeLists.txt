@@ -42,4 +42,9 @@ if(CATKIN_ENABLE_TESTING)
                         ${catkin_LIBRARIES})
   add_dependencies(roam_ground_truth_metrics_test roam_sim_nodelets roam_semantic_octomap_nodelets
                    ${roam_EXPORTED_TARGETS})
+  # roam/Consensus alone: bad peer messages dropped with a warning, good ones integrated.
+  add_rostest_gtest(roam_consensus_edge_test consensus_edge.test consensus_edge_test.cpp)
+  target_include_directories(roam_consensus_edge_test PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(roam_consensus_edge_test roam_semantic_octomap_ros ${catkin_LIBRARIES})
+  add_dependencies(roam_consensus_edge_test roam_consensus_nodelets ${roam_EXPORTED_TARGETS})
 endif()
