@@ -17,8 +17,7 @@
 #include <memory>
 #include <string>
 
-#include "roam_sim/ground_truth_metrics.h"
-#include "roam_sim/ros/world_params.h"
+#include "office_coverage.h"
 #include "ros_test_support.h"
 #include "semantic_octomap/map_codec.h"
 #include "semantic_octomap/ros/mapping_params.h"
@@ -31,11 +30,6 @@ class Exploration : public ::testing::Test {
  protected:
   Exploration() : log_(nh_) {}
 
-  /// The world the simulator built, from its parameters.
-  roam::sim::VoxelWorld world() {
-    return roam::sim::loadWorldFromParams(ros::NodeHandle(kNs + "/sim_robot")).world;
-  }
-
   /// The robot's map now, scored against the world.
   bool evaluate(const roam::sim::VoxelWorld& world, const roam::SemanticOcTreeOptions& map_options,
                 roam::sim::MapMetrics& metrics) {
@@ -43,12 +37,7 @@ class Exploration : public ::testing::Test {
     if (!ros::service::call(kNs + "/semantic_mapping/get_map", srv)) return false;
     roam::SemanticOcTree tree(map_options);
     roam::MapCodec::apply(roam::MapCodec::decode(srv.response.map.data), tree);
-    roam::sim::MetricsOptions box;
-    // The floor's surface is at z = 0; the walls are 0.2 m thick inside the outer edge.
-    const double half = 0.5 * (world.maxCorner().x() - world.minCorner().x());
-    box.min_corner = Eigen::Vector3d(-half, -half, -0.2);
-    box.max_corner = Eigen::Vector3d(half, half, 2.6);
-    metrics = roam::sim::evaluateMap(tree, world, box);
+    metrics = roam::test::officeMetrics(tree, world);
     return true;
   }
 
@@ -76,7 +65,7 @@ TEST_F(Exploration, CoversTheOfficeWithoutCollisions) {
   spinner.start();
 
   ASSERT_TRUE(ros::service::waitForService(kNs + "/semantic_mapping/get_map", ros::Duration(60.0)));
-  const roam::sim::VoxelWorld office = world();
+  const roam::sim::VoxelWorld office = roam::test::simulatedWorld(kNs + "/sim_robot");
   const roam::SemanticOcTreeOptions map_options = roam::mapOptionsFromRos(ros::NodeHandle(kNs + "/semantic_mapping"));
 
   roam::sim::MapMetrics metrics;
