@@ -1,5 +1,7 @@
 #include "roam_consensus/ros/consensus_messages.h"
 
+#include <tf2_eigen/tf2_eigen.h>
+
 #include <cmath>
 #include <stdexcept>
 
@@ -7,18 +9,7 @@
 
 namespace roam {
 
-geometry_msgs::Pose poseToMsg(const Eigen::Isometry3d& pose) {
-  geometry_msgs::Pose msg;
-  msg.position.x = pose.translation().x();
-  msg.position.y = pose.translation().y();
-  msg.position.z = pose.translation().z();
-  const Eigen::Quaterniond q(pose.linear());
-  msg.orientation.x = q.x();
-  msg.orientation.y = q.y();
-  msg.orientation.z = q.z();
-  msg.orientation.w = q.w();
-  return msg;
-}
+geometry_msgs::Pose poseToMsg(const Eigen::Isometry3d& pose) { return tf2::toMsg(pose); }
 
 Eigen::Isometry3d poseFromMsg(const geometry_msgs::Pose& msg) {
   const Eigen::Vector3d p(msg.position.x, msg.position.y, msg.position.z);

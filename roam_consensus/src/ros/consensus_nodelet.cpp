@@ -200,52 +200,52 @@ class ConsensusNodelet : public nodelet::Nodelet {
                    why.c_str(), static_cast<unsigned long long>(gate_->dropped()));
   }
 
-  void onPeerMap(const std::string& topic_robot, const roam::SemanticOctomap& msg) {
-    const std::optional<int> j = admit("map", topic_robot, msg, options_.max_map_bytes);
-    if (!j) return;
+  /// Plans and poses are in the shared world frame (Sec. 6.6.3); throws std::runtime_error.
+  void checkFrame(const char* kind, const std_msgs::Header& header) const {
+    if (header.frame_id != options_.world_frame)
+      throw std::runtime_error(std::string("a ") + kind + " in frame '" + header.frame_id + "', expected '" +
+                               options_.world_frame + "'");
+  }
+
+  /// Admits a peer message, then hands its sender to `use`, which throws
+  /// std::exception for bad content: the message is then dropped and counted.
+  template <class M, class F>
+  void receive(const char* kind, const std::string& topic_robot, const M& msg, size_t limit, F&& use) {
+    const std::optional<int> sender = admit(kind, topic_robot, msg, limit);
+    if (!sender) return;
     try {
-      checkMapMsg(msg, map_options_);
-      received_->receive(*j, msg.map_version, msg.data.data(), msg.data.size());
+      use(*sender);
     } catch (const std::exception& e) {
-      rejectAdmitted("map", topic_robot, e.what());
+      rejectAdmitted(kind, topic_robot, e.what());
     }
+  }
+
+  void onPeerMap(const std::string& topic_robot, const roam::SemanticOctomap& msg) {
+    receive("map", topic_robot, msg, options_.max_map_bytes, [&](int j) {
+      checkMapMsg(msg, map_options_);
+      received_->receive(j, msg.map_version, msg.data.data(), msg.data.size());
+    });
   }
 
   void onPeerPlan(const std::string& topic_robot, const roam::TeamPlanMessage& msg) {
-    const std::optional<int> j = admit("plan", topic_robot, msg, options_.max_message_bytes);
-    if (!j) return;
-    try {
-      if (msg.header.frame_id != options_.world_frame)
-        throw std::runtime_error("a plan in frame '" + msg.header.frame_id + "', expected '" +
-                                 options_.world_frame + "'");
-      planner_->receive(*j, msg.round, planFromMsg(msg, teamSize(), options_.horizon));
-    } catch (const std::exception& e) {
-      rejectAdmitted("plan", topic_robot, e.what());
-    }
+    receive("plan", topic_robot, msg, options_.max_message_bytes, [&](int j) {
+      checkFrame("plan", msg.header);
+      planner_->receive(j, msg.round, planFromMsg(msg, teamSize(), options_.horizon));
+    });
   }
 
   void onPeerLedger(const std::string& topic_robot, const roam::LedgerMessage& msg) {
-    if (!admit("ledger", topic_robot, msg, options_.max_message_bytes)) return;
-    try {
-      ledger_->merge(ledgerFromMsg(msg, teamSize()), clock());
-    } catch (const std::exception& e) {
-      rejectAdmitted("ledger", topic_robot, e.what());
-    }
+    receive("ledger", topic_robot, msg, options_.max_message_bytes,
+            [&](int) { ledger_->merge(ledgerFromMsg(msg, teamSize()), clock()); });
   }
 
   void onPeerPose(const std::string& topic_robot, const roam::RobotPoseMessage& msg) {
-    const std::optional<int> j = admit("pose", topic_robot, msg, options_.max_message_bytes);
-    if (!j) return;
-    try {
-      if (msg.header.frame_id != options_.world_frame)
-        throw std::runtime_error("a pose in frame '" + msg.header.frame_id + "', expected '" +
-                                 options_.world_frame + "'");
-      team_poses_[*j] = poseFromMsg(msg.pose);
+    receive("pose", topic_robot, msg, options_.max_message_bytes, [&](int j) {
+      checkFrame("pose", msg.header);
+      team_poses_[j] = poseFromMsg(msg.pose);
       // The ground a teammate drove over is free (its camera looks ahead, not down).
-      trail_->add(team_poses_[*j]->translation().head<2>());
-    } catch (const std::exception& e) {
-      rejectAdmitted("pose", topic_robot, e.what());
-    }
+      trail_->add(team_poses_[j]->translation().head<2>());
+    });
   }
 
   // --- map consensus (Alg. 6) -----------------------------------------------------------
@@ -270,11 +270,13 @@ class ConsensusNodelet : public nodelet::Nodelet {
     if (!own) return;
     try {
       const std::vector<NeighbourMap> fresh = received_->takeFresh();
+      const ros::WallTime start = ros::WallTime::now();
       const MapIntegration result = own->read([&](const SemanticOcTree& tree) {
         MapIntegration r = consensus_->integrate(tree, fresh);
         team_map_->write([&](SemanticOcTree& team) { consensus_->teamMap(tree, team); });
         return r;
       });
+      integrate_ms_ = (ros::WallTime::now() - start).toSec() * 1e3;
       for (const auto& [j, phi] : result.discrepancy) phi_[j] = phi;
     } catch (const std::invalid_argument& e) {
       NODELET_ERROR("map integration failed, the team map stays: %s", e.what());
@@ -433,6 +435,7 @@ class ConsensusNodelet : public nodelet::Nodelet {
     }
     add("phi_map", std::to_string(phi_map));
     add("map_integrations", std::to_string(consensus_->iterations()));
+    add("map_integrate_ms", std::to_string(integrate_ms_));
     add("bytes_sent", std::to_string(meter_->sentBytes()));
     add("bytes_received", std::to_string(meter_->receivedBytes()));
     add("bytes_sent_per_s", std::to_string(meter_->sentPerSecond(now)));
@@ -479,6 +482,7 @@ class ConsensusNodelet : public nodelet::Nodelet {
   bool plan_finished_ = true;  ///< not started counts as finished: ready for the first round
   double plan_sent_ = 0.0;
   double plan_disagreement_ = 0.0;
+  double integrate_ms_ = 0.0;  ///< the last integration and team map, under the mapper's read lock
   std::optional<ros::Time> last_path_stamp_;
   ReasonThrottle log_throttle_{5.0};
 

@@ -21,6 +21,16 @@ T parsedParam(const ros::NodeHandle& nh, const std::string& name, const std::str
   }
 }
 
+/// Runs a library options struct's validate(); its std::invalid_argument names `param`.
+template <class Options>
+void validated(const Options& options, const std::string& param) {
+  try {
+    options.validate();
+  } catch (const std::invalid_argument& e) {
+    badParam(param, e.what());
+  }
+}
+
 size_t bytesParam(const ros::NodeHandle& nh, const std::string& name, size_t value) {
   return static_cast<size_t>(positiveParam(nh, name, static_cast<double>(value)));
 }
@@ -40,11 +50,7 @@ void readMapConsensus(const ros::NodeHandle& nh, ConsensusNodeOptions& o) {
   o.map.local_step = parsedParam<MapLocalStep>(nh, "map_local_step", "evidence", mapLocalStepFromString);
   o.map.consensus_step = nonNegativeParam(nh, "map_consensus_step", o.map.consensus_step);
   o.map.gradient_step = nonNegativeParam(nh, "map_gradient_step", o.map.gradient_step);
-  try {
-    o.map.validate();
-  } catch (const std::invalid_argument& e) {
-    badParam("map_consensus_step", e.what());
-  }
+  validated(o.map, "map_consensus_step");
   o.sender.delta.min_change =
       static_cast<float>(nonNegativeParam(nh, "map_min_change", o.sender.delta.min_change));
   o.sender.full_period = intParamAtLeast(nh, "map_full_period", o.sender.full_period, 1);
@@ -63,19 +69,11 @@ void readPlanning(const ros::NodeHandle& nh, ConsensusNodeOptions& o) {
   p.iterations = intParamAtLeast(nh, "plan_iterations", p.iterations, 0);
   p.max_step = positiveParam(nh, "plan_max_step", p.max_step);
   p = withPlanningMode(p, o.mode);
-  try {
-    p.validate();
-  } catch (const std::invalid_argument& e) {
-    badParam("plan_consensus_step", e.what());
-  }
+  validated(p, "plan_consensus_step");
   o.horizon = intParamAtLeast(nh, "horizon", o.horizon, 1);
   o.ledger.ready_fraction = positiveParam(nh, "ready_fraction", o.ledger.ready_fraction);
   o.ledger.silence_timeout = positiveParam(nh, "silence_timeout", o.ledger.silence_timeout);
-  try {
-    o.ledger.validate();
-  } catch (const std::invalid_argument& e) {
-    badParam("ready_fraction", e.what());
-  }
+  validated(o.ledger, "ready_fraction");
 }
 
 }  // namespace
