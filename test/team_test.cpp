@@ -1,14 +1,18 @@
 // A simulated team end to end (test/team.test): three robots with roam/Consensus (full
 // topology, collaborative) and one robot exploring alone in the same office at the same
-// time. After ~budget seconds every robot's team map (team_octomap) must cover more of
-// the office's ground than the lone robot's map, and each robot's map discrepancy phi
-// (consensus_stats phi_map, 6.2) must be below its value at half the budget.
+// time. After ~coverage_time seconds every robot's team map (team_octomap) must cover
+// more of the office's ground than the lone robot's map then; and each robot's map
+// discrepancy phi (consensus_stats phi_map, 6.2), averaged over 15 s, must be lower at
+// the end of ~budget seconds than around half of it. The coverage is compared before
+// the end because in the small office every robot that gets through the doors ends
+// near the same ~0.97 of observable ground: how fast it gets there is what a team changes.
 #include <diagnostic_msgs/DiagnosticArray.h>
 #include <gtest/gtest.h>
 #include <roam/GetSemanticOctomap.h>
 #include <roam/SemanticOctomap.h>
 #include <ros/ros.h>
 
+#include <cmath>
 #include <cstdio>
 #include <map>
 #include <mutex>
@@ -79,6 +83,7 @@ class Team : public ::testing::Test {
     return roam::test::officeMetrics(tree, world).ground_coverage;
   }
 
+  /// One progress line: solo's and every team map's ground coverage, and phi.
   void report(double t, const roam::sim::VoxelWorld& world) {
     std::printf("t = %5.0f s  solo %.3f", t, soloCoverage(world));
     for (const std::string& id : kTeam) std::printf("  %s %.3f phi %.3g", id.c_str(), teamCoverage(id, world), phi(id));
@@ -94,8 +99,9 @@ class Team : public ::testing::Test {
 };
 
 TEST_F(Team, CoversMoreThanOneRobotAndAgreesMoreAtTheEnd) {
-  double budget = 90.0;
+  double budget = 150.0, coverage_time = 60.0;
   ros::NodeHandle("~").getParam("budget", budget);
+  ros::NodeHandle("~").getParam("coverage_time", coverage_time);
   ASSERT_TRUE(ros::service::waitForService("/solo/semantic_mapping/get_map", ros::Duration(120.0)));
   map_options_ = roam::mapOptionsFromRos(ros::NodeHandle("/robot1/semantic_mapping"));
   const roam::sim::VoxelWorld office = roam::test::simulatedWorld("/robot1/sim_robot");
@@ -108,19 +114,39 @@ TEST_F(Team, CoversMoreThanOneRobotAndAgreesMoreAtTheEnd) {
       60.0))
       << "not every consensus node publishes its statistics";
 
+  // phi changes at every integration (t_m^int = 5 s) with the evidence each robot just
+  // gathered: compare its mean over the window around half the budget with the mean over
+  // the last window.
+  const double window = 15.0;
   const ros::WallTime start = ros::WallTime::now();
   auto elapsed = [&] { return (ros::WallTime::now() - start).toSec(); };
-  std::map<std::string, double> phi_mid;
+  std::map<std::string, double> phi_mid, phi_end, coverage;
+  double solo = -1.0;
+  int mid_samples = 0, end_samples = 0;
   while (ros::ok() && elapsed() < budget) {
     ros::WallDuration(5.0).sleep();
-    report(elapsed(), office);
-    if (phi_mid.empty() && elapsed() >= budget / 2)
-      for (const std::string& id : kTeam) phi_mid[id] = phi(id);
+    const double t = elapsed();
+    report(t, office);
+    if (solo < 0.0 && t >= coverage_time) {
+      solo = soloCoverage(office);
+      for (const std::string& id : kTeam) coverage[id] = teamCoverage(id, office);
+    }
+    const bool mid = std::fabs(t - budget / 2) <= window / 2, end = t >= budget - window;
+    mid_samples += mid;
+    end_samples += end;
+    for (const std::string& id : kTeam) {
+      if (mid) phi_mid[id] += phi(id);
+      if (end) phi_end[id] += phi(id);
+    }
   }
-  const double solo = soloCoverage(office);
+  ASSERT_GT(mid_samples, 0);
+  ASSERT_GT(end_samples, 0);
+  ASSERT_GE(solo, 0.0);
   for (const std::string& id : kTeam) {
-    EXPECT_GT(teamCoverage(id, office), solo) << id << "'s team map against the lone robot's map";
-    EXPECT_LT(phi(id), phi_mid[id]) << id << ": phi at the end against half-way";
+    EXPECT_GT(coverage[id], solo) << id << "'s team map against the lone robot's map after " << coverage_time << " s";
+    std::printf("%s: phi %.3g around half-way, %.3g at the end\n", id.c_str(), phi_mid[id] / mid_samples,
+                phi_end[id] / end_samples);
+    EXPECT_LT(phi_end[id] / end_samples, phi_mid[id] / mid_samples) << id << ": phi at the end against half-way";
     EXPECT_GT(phi_mid[id], 0.0) << id;
   }
 }
