@@ -8,6 +8,10 @@ ViewpointOptimizerOptions teamViewpointOptions() {
   ViewpointOptimizerOptions o;
   o.objective.weights.xi_max = 16.0;
   o.objective.collision_weight = 1e-3;
+  // xi_max = 16 m spans ~20 k cells of 0.2 m around each pose; every third cell in x
+  // and y (0.6 m, ~27 samples along the kernel's radius) makes an Alg. 7 iteration ~5x
+  // cheaper (bench_consensus plan_iter_ms: 21-27 ms -> ~5 ms).
+  o.objective.weights.stride = 3;
   o.objective.overlap_weight = 0.0;
   return o;
 }

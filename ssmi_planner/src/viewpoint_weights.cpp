@@ -9,7 +9,18 @@ void ViewpointWeightOptions::validate() const {
   if (!(xi_max > 0.0) || !std::isfinite(xi_max)) throw std::invalid_argument("ViewpointWeights: xi_max must be positive");
   if (!(gamma.minCoeff() > 0.0) || !gamma.allFinite())
     throw std::invalid_argument("ViewpointWeights: Gamma must be positive");
+  if (stride < 1) throw std::invalid_argument("ViewpointWeights: stride must be at least 1");
 }
+
+namespace {
+
+/// The first index >= `from` whose world index (world0 + index) is a multiple of `stride`.
+int firstOnStride(int64_t world0, int from, int stride) {
+  const int64_t remainder = ((world0 + from) % stride + stride) % stride;
+  return remainder == 0 ? from : from + static_cast<int>(stride - remainder);
+}
+
+}  // namespace
 
 ViewpointWeights::ViewpointWeights(const ViewpointWeightOptions& options) : options_(options) { options.validate(); }
 
@@ -75,8 +86,9 @@ const std::vector<NeighbourViewpoint>& ViewpointWeights::neighbourhood(const Eig
   int cx, cy;
   grid.cellOf(p.x(), p.y(), cx, cy);
   const int cells = static_cast<int>(std::ceil(reach / grid.resolution())) + 1;
-  for (int y = cy - cells; y <= cy + cells; ++y)
-    for (int x = cx - cells; x <= cx + cells; ++x) {
+  const int stride = options_.stride;
+  for (int y = firstOnStride(grid.worldY(0), cy - cells, stride); y <= cy + cells; y += stride)
+    for (int x = firstOnStride(grid.worldX(0), cx - cells, stride); x <= cx + cells; x += stride) {
       if (!grid.valid(x, y)) continue;
       const Eigen::Vector3d t = Rt * (grid.position(x, y) - p);
       if (t.squaredNorm() > reach * reach) continue;

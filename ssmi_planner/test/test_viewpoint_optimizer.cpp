@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 #include <random>
+#include <tuple>
 
 #include "ssmi_planner/viewpoint_optimizer.h"
 #include "viewpoint_test_maps.h"
@@ -120,6 +122,31 @@ TEST(ViewpointWeights, GradientsMatchFiniteDifferences) {
   }
 }
 
+TEST(ViewpointWeights, StrideKeepsTheCellsOnTheCoarserGrid) {
+  Step step(15);
+  ViewpointWeights every{ViewpointWeightOptions()};
+  ViewpointWeightOptions coarse_options;
+  coarse_options.stride = 2;
+  ViewpointWeights coarse{coarse_options};
+  std::mt19937 rng(16);
+  for (int trial = 0; trial < 6; ++trial) {
+    const Eigen::Isometry3d X = randomPose(*step.grid, rng, trial % 2);
+    // Exactly the full neighbourhood's viewpoints on even world cells, with their weights.
+    std::map<std::tuple<int, int, int>, double> expected;
+    for (const NeighbourViewpoint& v : every.neighbourhood(X, *step.grid, false))
+      if (step.grid->worldX(v.x) % 2 == 0 && step.grid->worldY(v.y) % 2 == 0) expected[{v.x, v.y, v.r}] = v.weight;
+    std::map<std::tuple<int, int, int>, double> got;
+    for (const NeighbourViewpoint& v : coarse.neighbourhood(X, *step.grid, false)) got[{v.x, v.y, v.r}] = v.weight;
+    ASSERT_GT(expected.size(), 20u);
+    EXPECT_EQ(got, expected) << trial;
+    double sum = 0.0;
+    for (const WeightedViewpoint& a : coarse.weights(X, *step.grid)) sum += a.alpha;
+    EXPECT_NEAR(sum, 1.0, 1e-12);
+  }
+  coarse_options.stride = 0;
+  EXPECT_THROW(ViewpointWeights{coarse_options}, std::invalid_argument);
+}
+
 TEST(ViewpointWeights, DifferentiableWhereAViewpointLeavesTheNeighbourhood) {
   Step step(15);
   ViewpointWeights weights{ViewpointWeightOptions()};
@@ -210,6 +237,8 @@ TEST(ViewpointObjective, ClosedFormGradientMatchesFiniteDifferences) {
       ViewpointOptimizerOptions o = optimizerOptions(mode);
       // A collision term that matters, and poses close enough for the overlap term.
       o.objective.collision_weight = seed == 22u ? 0.5 : 5e-4;
+      // The coarser viewpoint grid of team planning is the same function on fewer cells.
+      if (seed == 23u) o.objective.weights.stride = 2;
       ViewpointOptimizer optimizer(o);
       optimizer.prepare(map.tree, map.grid);
       std::vector<Eigen::Isometry3d> poses;

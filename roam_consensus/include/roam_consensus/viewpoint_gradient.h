@@ -8,7 +8,8 @@ namespace roam {
 
 /// The viewpoint objective of Ch. 5 with the team-planning values of Table 6.1:
 /// xi_max = 16 m, gamma_c = 1e-3, and no overlap term inside one trajectory (the
-/// overlap of (6.16), own pairs included, is TeamPlanConsensus's, with d_q and gamma_q).
+/// overlap of (6.16), own pairs included, is TeamPlanConsensus's, with d_q and gamma_q);
+/// neighbourhoods on every third cell of the viewpoint grid (0.6 m), for speed.
 ViewpointOptimizerOptions teamViewpointOptions();
 
 /// Alg. 7 lines 8-10 from the viewpoint objective: the robot-frame gradient of f

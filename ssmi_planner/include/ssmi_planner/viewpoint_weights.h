@@ -15,8 +15,15 @@ struct ViewpointWeightOptions {
   /// SE(2) diag(1, 1, 0.1) on (x, y, yaw) is its (rho_x, rho_y, theta_z) part; z weighs
   /// like x and y, roll and pitch like yaw: DESIGN's diag(1, 1, 1, 0.1, 0.1, 0.1).
   se3::Vector6d gamma = (se3::Vector6d() << 1.0, 1.0, 1.0, 0.1, 0.1, 0.1).finished();
+  /// The neighbourhood G(X) takes every stride-th cell of the viewpoint grid in x and y
+  /// (those whose world cell indices are multiples of it, so the subset does not move
+  /// with the grid's extent): a coarser viewpoint grid of stride x resolution. The
+  /// weights are normalised over G(X) (5.13), so they stay a partition of one. 1: every
+  /// cell (Ch. 5); Ch. 6's xi_max = 16 m spans ~20 k cells at 0.2 m, where 3 costs a
+  /// ninth and still samples the 16 m kernel every 0.6 m (teamViewpointOptions).
+  int stride = 1;
 
-  /// Throws std::invalid_argument unless xi_max > 0 and Gamma is positive.
+  /// Throws std::invalid_argument unless xi_max > 0, Gamma is positive and stride >= 1.
   void validate() const;
 };
 
