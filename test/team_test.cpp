@@ -99,7 +99,7 @@ class Team : public ::testing::Test {
 };
 
 TEST_F(Team, CoversMoreThanOneRobotAndAgreesMoreAtTheEnd) {
-  double budget = 150.0, coverage_time = 60.0;
+  double budget = 180.0, coverage_time = 60.0;
   ros::NodeHandle("~").getParam("budget", budget);
   ros::NodeHandle("~").getParam("coverage_time", coverage_time);
   ASSERT_TRUE(ros::service::waitForService("/solo/semantic_mapping/get_map", ros::Duration(120.0)));

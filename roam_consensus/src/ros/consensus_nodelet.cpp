@@ -365,6 +365,7 @@ class ConsensusNodelet : public nodelet::Nodelet {
   void onPlanIteration(const ros::WallTimerEvent&) {
     if (!ledger_->planning()) return;
     if (!planner_->finished()) {
+      // The prepared step may read the tree (Exp-3D casts its rays through it).
       const PlanIteration it =
           team_map_->read([&](const SemanticOcTree&) { return planner_->iterate(viewpointGradient(*optimizer_)); });
       plan_disagreement_ = it.disagreement;
