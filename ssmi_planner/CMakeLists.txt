@@ -93,7 +93,7 @@ add_library(roam_ssmi_planner_ros
   src/ros/viewpoint_messages.cpp
 )
 target_include_directories(roam_ssmi_planner_ros PUBLIC ${catkin_INCLUDE_DIRS})
-target_link_libraries(roam_ssmi_planner_ros PUBLIC roam_viewpoint_optimizer ${catkin_LIBRARIES})
+target_link_libraries(roam_ssmi_planner_ros PUBLIC roam_viewpoint_optimizer roam_semantic_octomap_ros ${catkin_LIBRARIES})
 add_dependencies(roam_ssmi_planner_ros ${roam_EXPORTED_TARGETS})
 
 add_library(roam_ssmi_planner_nodelets
