@@ -26,6 +26,8 @@ semantic_mapping:               # roam/SemanticMapping: labelled clouds + tf2 ->
   projection_min_z: -0.5        # [m] lowest voxel centre height that projected_map considers
   projection_max_z: 1.2         # [m] highest voxel centre height that projected_map considers: the
                                 #     robot's height (Husky / Jackal with sensors); lintels stay out
+  projection_ground_z: 0.0      # [m] the ground: voxels wholly below it are never obstacles (noisy floor returns)
+  projection_obstacle_occupancy: 0.75  # a voxel blocks its cell from this occupancy on (more than one hit)
   marker_colour: class          # occupied_cells_vis_array colours: "class" (palette) or "height"
   publish_rate: 1.0             # [Hz] map, markers, projected map and stats, when the map changed
   tf_timeout: 0.5               # [s] a cloud whose transform is still missing then is dropped

@@ -1,7 +1,10 @@
 #include "semantic_octomap/grid_projection.h"
 
+#include <octomap/octomap_utils.h>
+
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace roam {
 
@@ -12,6 +15,8 @@ bool OccupancyGrid2D::cellOf(double x, double y, int& cx, int& cy) const {
 }
 
 OccupancyGrid2D projectToGrid(const SemanticOcTree& tree, const GridProjectionOptions& options) {
+  if (!(options.obstacle_occupancy > 0.0 && options.obstacle_occupancy < 1.0))
+    throw std::invalid_argument("projectToGrid: obstacle_occupancy must be in (0, 1)");
   OccupancyGrid2D grid;
   grid.resolution = tree.getResolution();
   if (tree.size() == 0) return grid;
@@ -23,12 +28,14 @@ OccupancyGrid2D projectToGrid(const SemanticOcTree& tree, const GridProjectionOp
   grid.width = static_cast<int>(std::lround((max_x - min_x) / grid.resolution));
   grid.height = static_cast<int>(std::lround((max_y - min_y) / grid.resolution));
   grid.cells.assign(static_cast<size_t>(grid.width) * grid.height, OccupancyGrid2D::kUnknown);
+  const float obstacle_log_odds = octomap::logodds(options.obstacle_occupancy);
 
   for (auto it = tree.begin_leafs(), end = tree.end_leafs(); it != end; ++it) {
     const double half = it.getSize() / 2.0;
     if (it.getZ() + half <= options.min_z || it.getZ() - half >= options.max_z) continue;
     const bool obstacle =
-        tree.isNodeOccupied(*it) &&
+        it.getZ() + half > options.ground_z && tree.isNodeOccupied(*it) &&
+        it->getLogOdds() >= obstacle_log_odds &&
         std::find(options.traversable_classes.begin(), options.traversable_classes.end(),
                   it->semantics().mostLikelyClass()) == options.traversable_classes.end();
     // The leaf's footprint in cells (leaves align with the grid; pruned leaves span several).

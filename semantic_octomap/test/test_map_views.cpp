@@ -12,8 +12,8 @@ namespace {
 using octomap::point3d;
 constexpr uint16_t kFloor = 1, kTable = 2;
 
-// A 2 m x 2 m floor (z in [0, 0.2)) seen from above, with a table voxel column at
-// x, y in [1.0, 1.2) and free air above the floor.
+// A 2 m x 2 m floor (z in [0, 0.2)) seen twice from above, with a table voxel column
+// at x, y in [1.0, 1.2) and free air above the floor.
 std::unique_ptr<SemanticOcTree> room() {
   auto tree = std::make_unique<SemanticOcTree>(test::makeOptions(3, 3, 0.2));
   std::vector<VoxelObservation> obs;
@@ -24,6 +24,7 @@ std::unique_ptr<SemanticOcTree> room() {
       obs.push_back({mortonCode(tree->coordToKey(x, y, 0.1)), kFloor, false, {}});
       obs.push_back({mortonCode(tree->coordToKey(x, y, 0.5)), table ? kTable : kFreeClassId, false, {}});
     }
+  tree->integrateObservations(obs);
   tree->integrateObservations(obs);
   return tree;
 }
@@ -54,6 +55,38 @@ TEST(GridProjection, ObstaclesFreeFloorAndUnknown) {
   const OccupancyGrid2D band = projectToGrid(*tree, options);
   ASSERT_TRUE(band.cellOf(0.3, 1.7, cx, cy));
   EXPECT_EQ(band.at(cx, cy), OccupancyGrid2D::kFree);
+}
+
+TEST(GridProjection, OneHitOrAVoxelUnderTheGroundIsNoObstacle) {
+  SemanticOcTree tree(test::makeOptions(3, 3, 0.2));
+  constexpr uint16_t kWall = 2;
+  const auto hit = [&](double x, double z, int times) {
+    for (int k = 0; k < times; ++k) tree.integrateHit(tree.coordToKey(x, 0.1, z), kWall);
+  };
+  hit(0.1, 0.1, 1);   // one noisy return: occupancy 0.7
+  hit(0.3, 0.1, 2);   // confirmed: 0.84
+  hit(0.5, -0.1, 5);  // under the floor (z in [-0.2, 0)), however often
+  hit(0.7, 0.5, 2);   // above the band's bottom
+  GridProjectionOptions options;
+  const OccupancyGrid2D grid = projectToGrid(tree, options);
+  const auto cell = [&](double x) {
+    int cx, cy;
+    EXPECT_TRUE(grid.cellOf(x, 0.1, cx, cy));
+    return grid.at(cx, cy);
+  };
+  EXPECT_EQ(cell(0.1), OccupancyGrid2D::kFree);
+  EXPECT_EQ(cell(0.3), OccupancyGrid2D::kOccupied);
+  EXPECT_EQ(cell(0.5), OccupancyGrid2D::kFree);
+  EXPECT_EQ(cell(0.7), OccupancyGrid2D::kOccupied);
+
+  // The plain most likely map: every occupied voxel in the band counts.
+  options.obstacle_occupancy = 0.5;
+  options.ground_z = options.min_z;
+  const OccupancyGrid2D plain = projectToGrid(tree, options);
+  ASSERT_EQ(plain.cells.size(), 4u);
+  for (int8_t c : plain.cells) EXPECT_EQ(c, OccupancyGrid2D::kOccupied);
+  options.obstacle_occupancy = 1.0;
+  EXPECT_THROW(projectToGrid(tree, options), std::invalid_argument);
 }
 
 TEST(GridProjection, UnseenCellsAreUnknown) {

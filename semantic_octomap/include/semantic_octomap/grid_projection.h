@@ -12,6 +12,13 @@ namespace roam {
 struct GridProjectionOptions {
   double min_z = -0.5;  ///< z band [m] in the map frame
   double max_z = 1.2;  ///< a ground robot's height with its sensors; door lintels (2.1 m) stay out
+  /// [m] the ground surface: voxels wholly below it make their cell known but never
+  /// occupied (range noise puts floor returns under the floor, and some are mislabelled).
+  double ground_z = 0.0;
+  /// An occupied voxel blocks its cell only from this occupancy probability on: more
+  /// evidence than one hit at prob_hit 0.7, so a single noisy or mislabelled return does
+  /// not close a corridor or a doorway; a real obstacle is confirmed by the next frame.
+  double obstacle_occupancy = 0.75;
   /// Occupied voxels of these classes (floor, road, grass) are driveable.
   std::vector<uint16_t> traversable_classes;
 };
@@ -33,8 +40,9 @@ struct OccupancyGrid2D {
 };
 
 /// Projects the most likely map onto the ground plane: a cell is occupied when a
-/// voxel above it within the z band is occupied by a class that is not traversable,
-/// free when it is otherwise known in that band, unknown when nothing there is known.
+/// voxel above it within the z band and above the ground is occupied (at least
+/// obstacle_occupancy) by a class that is not traversable, free when it is otherwise
+/// known in that band, unknown when nothing there is known.
 OccupancyGrid2D projectToGrid(const SemanticOcTree& tree, const GridProjectionOptions& options);
 
 }  // namespace roam

@@ -3,6 +3,7 @@
 
 #include <ros/this_node.h>
 
+#include <cmath>
 #include <stdexcept>
 
 namespace roam {
@@ -93,7 +94,23 @@ GridProjectionOptions projectionFromRos(const ros::NodeHandle& nh, const ClassPa
   nh.param("projection_min_z", projection.min_z, projection.min_z);
   nh.param("projection_max_z", projection.max_z, projection.max_z);
   if (!(projection.min_z < projection.max_z)) badParam("projection_min_z", "must be below ~projection_max_z");
+  nh.param("projection_ground_z", projection.ground_z, projection.ground_z);
+  if (!std::isfinite(projection.ground_z)) badParam("projection_ground_z", "must be finite");
+  nh.param("projection_obstacle_occupancy", projection.obstacle_occupancy, projection.obstacle_occupancy);
+  if (!(projection.obstacle_occupancy > 0.0 && projection.obstacle_occupancy < 1.0))
+    badParam("projection_obstacle_occupancy", "must be a probability in (0, 1)");
   return projection;
+}
+
+MapperDescription mapperDescriptionFromRos(const ros::NodeHandle& nh, const ros::NodeHandle& private_nh) {
+  MapperDescription d;
+  private_nh.param("map_topic", d.map_topic, std::string("semantic_octomap"));
+  std::string mapping_node;
+  private_nh.param("mapping_node", mapping_node, std::string("semantic_mapping"));
+  const ros::NodeHandle mapper(nh, mapping_node);
+  d.map_options = mapOptionsFromRos(mapper);
+  d.projection = projectionFromRos(mapper, d.map_options.palette);
+  return d;
 }
 
 MappingParams MappingParams::fromRos(const ros::NodeHandle& nh) {

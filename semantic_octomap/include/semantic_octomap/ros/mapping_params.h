@@ -44,6 +44,17 @@ SemanticOcTreeOptions mapOptionsFromRos(const ros::NodeHandle& private_nh);
 /// map projects to the 2-D grid (the mapper's projected_map and the planners' grid).
 GridProjectionOptions projectionFromRos(const ros::NodeHandle& private_nh, const ClassPalette& palette);
 
+/// What a reader of a robot's map (planner, viewpoint optimiser) knows of it: the topic
+/// under which the mapper offers it, ~map_topic (default "semantic_octomap"), and the
+/// map's own parameters, read from the private namespace of the mapping nodelet
+/// ~mapping_node (default "semantic_mapping", in `nh`): the same YAML configures both.
+struct MapperDescription {
+  std::string map_topic;
+  SemanticOcTreeOptions map_options;
+  GridProjectionOptions projection;
+};
+MapperDescription mapperDescriptionFromRos(const ros::NodeHandle& nh, const ros::NodeHandle& private_nh);
+
 /// ~classes: a list of {id: int, name: string, colour: [r, g, b]}.
 ClassPalette paletteFromParam(const ros::NodeHandle& private_nh, const std::string& name);
 
