@@ -34,11 +34,6 @@ std::optional<Eigen::Vector2i> nearestReachable(const OccupancyGrid2D& grid, con
   return best;
 }
 
-double yawOf(const Eigen::Isometry3d& X) {
-  const Eigen::Vector3d x_axis = X.linear().col(0);
-  return std::atan2(x_axis.y(), x_axis.x());
-}
-
 }  // namespace
 
 void ViewpointPathOptions::validate() const {
@@ -60,7 +55,7 @@ ViewpointPath pathThroughViewpoints(const OccupancyGrid2D& grid, const PlanarPos
     const Eigen::Vector2d p = viewpoints[k].translation().head<2>();
     const std::optional<Eigen::Vector2i> target = nearestReachable(grid, reachable, p, options.max_shift);
     if (!target) continue;
-    const double yaw = yawOf(viewpoints[k]);
+    const double yaw = planarPoseOf(viewpoints[k]).yaw;
     if (*target != current) {
       // The target is reachable, so A* finds a way to it.
       const std::vector<Eigen::Vector2i> cells = planner.plan(current, *target);

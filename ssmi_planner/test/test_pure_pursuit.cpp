@@ -64,6 +64,19 @@ std::vector<PlanarPose> densify(const std::vector<Eigen::Vector2d>& corners, dou
   return path;
 }
 
+TEST(PlanarPose, OfA3dPoseIsItsPositionAndForwardHeading) {
+  // Pitched and rolled: the heading is that of the body's x axis seen from above.
+  const Eigen::Isometry3d pose = Eigen::Translation3d(1.0, -2.0, 0.3) *
+                                 Eigen::AngleAxisd(2.5, Eigen::Vector3d::UnitZ()) *
+                                 Eigen::AngleAxisd(0.2, Eigen::Vector3d::UnitY()) *
+                                 Eigen::AngleAxisd(-0.3, Eigen::Vector3d::UnitX());
+  const PlanarPose p = planarPoseOf(pose);
+  EXPECT_DOUBLE_EQ(p.x, 1.0);
+  EXPECT_DOUBLE_EQ(p.y, -2.0);
+  EXPECT_NEAR(p.yaw, 2.5, 1e-12);
+  EXPECT_NEAR(planarPoseOf(Eigen::Isometry3d(Eigen::AngleAxisd(-3.0, Eigen::Vector3d::UnitZ()))).yaw, -3.0, 1e-12);
+}
+
 TEST(PurePursuit, FollowsAnLShapedPathToItsEnd) {
   PurePursuitOptions options;
   PurePursuit follower(options);

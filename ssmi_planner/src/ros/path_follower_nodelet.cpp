@@ -24,6 +24,7 @@
 #include "semantic_octomap/ros/reason_throttle.h"
 #include "ssmi_planner/grid_path_planner.h"
 #include "ssmi_planner/motion_check.h"
+#include "ssmi_planner/planar_pose.h"
 #include "ssmi_planner/pure_pursuit.h"
 #include "ssmi_planner/robot_trail.h"
 #include "ssmi_planner/ros/planner_conversions.h"
@@ -135,10 +136,7 @@ class PathFollowerNodelet : public nodelet::Nodelet {
                        (ros::Time::now() - t.header.stamp).toSec(), pose_timeout_);
         return std::nullopt;
       }
-      const Eigen::Isometry3d world_T_base = tf2::transformToEigen(t);
-      const Eigen::Vector3d x_axis = world_T_base.linear().col(0);
-      return PlanarPose{world_T_base.translation().x(), world_T_base.translation().y(),
-                        std::atan2(x_axis.y(), x_axis.x())};
+      return planarPoseOf(tf2::transformToEigen(t));
     } catch (const tf2::TransformException& e) {
       if (log_throttle_.shouldLog("pose"))
         NODELET_WARN("no pose of '%s' in '%s': %s; standing still", base_frame_.c_str(), world_frame_.c_str(), e.what());

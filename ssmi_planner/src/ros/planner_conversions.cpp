@@ -65,14 +65,20 @@ OccupancyGrid2D gridFromMsg(const nav_msgs::OccupancyGrid& msg) {
   return grid;
 }
 
-visualization_msgs::MarkerArray frontierMarkers(const ExplorationPlan& plan, const OccupancyGrid2D& grid,
-                                                const std::string& frame, const ros::Time& stamp, double z) {
+visualization_msgs::MarkerArray replacingMarkerArray(const std::string& frame, const ros::Time& stamp) {
   visualization_msgs::MarkerArray array;
   visualization_msgs::Marker clear;
   clear.header.frame_id = frame;
   clear.header.stamp = stamp;
   clear.action = visualization_msgs::Marker::DELETEALL;
   array.markers.push_back(clear);
+  return array;
+}
+
+visualization_msgs::MarkerArray frontierMarkers(const ExplorationPlan& plan, const OccupancyGrid2D& grid,
+                                                const std::string& frame, const ros::Time& stamp, double z) {
+  visualization_msgs::MarkerArray array = replacingMarkerArray(frame, stamp);
+  const std_msgs::Header header = array.markers.front().header;  // a copy: the array grows
   double top = 0.0;
   for (const ExplorationCandidate& c : plan.candidates) top = std::max(top, c.score);
   for (size_t i = 0; i < plan.candidates.size(); ++i) {
@@ -80,7 +86,7 @@ visualization_msgs::MarkerArray frontierMarkers(const ExplorationPlan& plan, con
     const bool best = static_cast<int>(i) == plan.best;
     const float brightness = top > 0.0 ? static_cast<float>(0.4 + 0.6 * c.score / top) : 0.4f;
     visualization_msgs::Marker cells;
-    cells.header = clear.header;
+    cells.header = header;
     cells.ns = "frontier_cells";
     cells.id = static_cast<int>(i);
     cells.type = visualization_msgs::Marker::CUBE_LIST;

@@ -27,6 +27,7 @@
 #include "semantic_octomap/ros/mapping_params.h"
 #include "semantic_octomap/ros/semantic_map_source.h"
 #include "ssmi_planner/exploration_supervisor.h"
+#include "ssmi_planner/planar_pose.h"
 #include "ssmi_planner/ros/planner_conversions.h"
 #include "ssmi_planner/ros/planner_params.h"
 #include "semantic_octomap/ros/param_checks.h"
@@ -41,19 +42,17 @@ class SsmiPlannerNodelet : public nodelet::Nodelet {
   void onInit() override {
     ros::NodeHandle& nh = getNodeHandle();
     ros::NodeHandle& pnh = getPrivateNodeHandle();
-    SemanticOcTreeOptions map_options;
+    MapperDescription mapper;
     try {
       readParams(pnh);
-      // The map's own parameters are the mapping nodelet's: the same YAML, read from it.
-      const ros::NodeHandle mapper(nh, mapping_node_);
-      map_options = mapOptionsFromRos(mapper);
-      projection_ = projectionFromRos(mapper, map_options.palette);
+      mapper = mapperDescriptionFromRos(nh, pnh);
+      projection_ = mapper.projection;
     } catch (const std::invalid_argument& e) {
       NODELET_FATAL("%s", e.what());
       throw;
     }
     tf_listener_ = std::make_unique<tf2_ros::TransformListener>(tf_buffer_, nh);
-    map_source_ = std::make_unique<SemanticMapSource>(nh, map_topic_, map_options);
+    map_source_ = std::make_unique<SemanticMapSource>(nh, mapper.map_topic, mapper.map_options);
 
     path_pub_ = nh.advertise<nav_msgs::Path>("planned_path", 1, true);
     goal_pub_ = nh.advertise<geometry_msgs::PoseStamped>("goal", 1, true);
@@ -75,8 +74,6 @@ class SsmiPlannerNodelet : public nodelet::Nodelet {
     pnh.param("world_frame", world_frame_, std::string("world"));
     pnh.param("base_frame", base_frame_, robot_id_ + "/base_link");
     pnh.param("camera_frame", camera_frame_, robot_id_ + "/camera");
-    pnh.param("map_topic", map_topic_, std::string("semantic_octomap"));
-    pnh.param("mapping_node", mapping_node_, std::string("semantic_mapping"));
     pnh.param("auto_start", auto_start_, true);
     pnh.param("check_period", check_period_, 1.0);
     if (!(check_period_ > 0.0)) badParam("check_period", "must be positive");
@@ -137,10 +134,7 @@ class SsmiPlannerNodelet : public nodelet::Nodelet {
 
   std::optional<PlanarPose> robotPose() {
     try {
-      const Eigen::Isometry3d world_T_base =
-          tf2::transformToEigen(tf_buffer_.lookupTransform(world_frame_, base_frame_, ros::Time(0)));
-      const Eigen::Vector3d x_axis = world_T_base.linear().col(0);
-      return PlanarPose{world_T_base.translation().x(), world_T_base.translation().y(), std::atan2(x_axis.y(), x_axis.x())};
+      return planarPoseOf(tf2::transformToEigen(tf_buffer_.lookupTransform(world_frame_, base_frame_, ros::Time(0))));
     } catch (const tf2::TransformException& e) {
       if (log_throttle_.shouldLog("pose"))
         NODELET_WARN("no pose of '%s' in '%s' yet: %s", base_frame_.c_str(), world_frame_.c_str(), e.what());
@@ -232,7 +226,7 @@ class SsmiPlannerNodelet : public nodelet::Nodelet {
   }
 
   // parameters
-  std::string robot_id_, world_frame_, base_frame_, camera_frame_, map_topic_, mapping_node_, objective_name_;
+  std::string robot_id_, world_frame_, base_frame_, camera_frame_, objective_name_;
   bool auto_start_ = true;
   double check_period_ = 1.0;
   GridProjectionOptions projection_;

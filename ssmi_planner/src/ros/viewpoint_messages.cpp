@@ -5,6 +5,8 @@
 #include <map>
 #include <utility>
 
+#include "ssmi_planner/ros/planner_conversions.h"
+
 namespace roam {
 
 namespace {
@@ -46,15 +48,11 @@ visualization_msgs::MarkerArray viewpointMarkers(const std::vector<Eigen::Isomet
                                                  const std::vector<std::vector<WeightedViewpoint>>& weights,
                                                  const TrajectoryEvaluation& evaluation, const ViewpointGrid& grid,
                                                  const std::string& frame, const ros::Time& stamp, double z) {
-  visualization_msgs::MarkerArray array;
-  visualization_msgs::Marker clear;
-  clear.header.frame_id = frame;
-  clear.header.stamp = stamp;
-  clear.action = visualization_msgs::Marker::DELETEALL;
-  array.markers.push_back(clear);
+  visualization_msgs::MarkerArray array = replacingMarkerArray(frame, stamp);
+  const std_msgs::Header header = array.markers.front().header;  // a copy: the array grows
   for (size_t i = 0; i < poses.size(); ++i) {
     visualization_msgs::Marker arrow;
-    arrow.header = clear.header;
+    arrow.header = header;
     arrow.ns = "viewpoint_poses";
     arrow.id = static_cast<int>(i);
     arrow.type = visualization_msgs::Marker::ARROW;
@@ -90,7 +88,7 @@ visualization_msgs::MarkerArray viewpointMarkers(const std::vector<Eigen::Isomet
     double top = 0.0;
     for (const auto& [cell, alpha] : cells) top = std::max(top, alpha);
     visualization_msgs::Marker cubes;
-    cubes.header = clear.header;
+    cubes.header = header;
     cubes.ns = "viewpoint_weights";
     cubes.id = static_cast<int>(i);
     cubes.type = visualization_msgs::Marker::CUBE_LIST;

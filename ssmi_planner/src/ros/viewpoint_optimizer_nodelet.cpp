@@ -47,13 +47,11 @@ class ViewpointOptimizerNodelet : public nodelet::Nodelet {
   void onInit() override {
     ros::NodeHandle& nh = getNodeHandle();
     ros::NodeHandle& pnh = getPrivateNodeHandle();
-    SemanticOcTreeOptions map_options;
+    MapperDescription mapper;
     try {
       readParams(pnh);
-      // The map's own parameters are the mapping nodelet's: the same YAML, read from it.
-      const ros::NodeHandle mapper(nh, mapping_node_);
-      map_options = mapOptionsFromRos(mapper);
-      projection_ = projectionFromRos(mapper, map_options.palette);
+      mapper = mapperDescriptionFromRos(nh, pnh);
+      projection_ = mapper.projection;
       options_.information.band = projection_;
       optimizer_ = std::make_unique<ViewpointOptimizer>(options_);
       weights_ = ViewpointWeights(options_.objective.weights);
@@ -65,7 +63,7 @@ class ViewpointOptimizerNodelet : public nodelet::Nodelet {
     // casts from the sensor, so it waits for its mount from tf.
     if (options_.information.mode == ViewpointMode::kExp3d)
       tf_listener_ = std::make_unique<tf2_ros::TransformListener>(tf_buffer_, nh);
-    map_source_ = std::make_unique<SemanticMapSource>(nh, map_topic_, map_options);
+    map_source_ = std::make_unique<SemanticMapSource>(nh, mapper.map_topic, mapper.map_options);
 
     path_pub_ = nh.advertise<nav_msgs::Path>("planned_path", 1, true);
     viewpoints_pub_ = nh.advertise<geometry_msgs::PoseArray>("optimized_viewpoints", 1, true);
@@ -87,8 +85,6 @@ class ViewpointOptimizerNodelet : public nodelet::Nodelet {
     pnh.param("world_frame", world_frame_, std::string("world"));
     pnh.param("base_frame", base_frame_, robot_id_ + "/base_link");
     pnh.param("sensor_frame", sensor_frame_, robot_id_ + "/camera");
-    pnh.param("map_topic", map_topic_, std::string("semantic_octomap"));
-    pnh.param("mapping_node", mapping_node_, std::string("semantic_mapping"));
     num_poses_ = intParamAtLeast(pnh, "num_poses", num_poses_, 1);
     min_path_length_ = nonNegativeParam(pnh, "min_path_length", min_path_length_);
     options_ = viewpointOptimizerOptionsFromRos(pnh);
@@ -277,7 +273,7 @@ class ViewpointOptimizerNodelet : public nodelet::Nodelet {
   }
 
   // parameters
-  std::string robot_id_, world_frame_, base_frame_, sensor_frame_, map_topic_, mapping_node_;
+  std::string robot_id_, world_frame_, base_frame_, sensor_frame_;
   int num_poses_ = 5;  ///< T (Sec. 5.5, DESIGN §4)
   double min_path_length_ = 0.5;
   GridProjectionOptions projection_;

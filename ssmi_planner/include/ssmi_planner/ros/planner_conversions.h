@@ -25,6 +25,10 @@ std::vector<PlanarPose> fromPathMsg(const nav_msgs::Path& path);
 /// Throws std::invalid_argument when the sizes disagree or the origin is rotated.
 OccupancyGrid2D gridFromMsg(const nav_msgs::OccupancyGrid& msg);
 
+/// A MarkerArray whose first marker (DELETEALL, in `frame` at `stamp`) removes what the
+/// topic showed before, so markers of a shorter list do not linger in rviz.
+visualization_msgs::MarkerArray replacingMarkerArray(const std::string& frame, const ros::Time& stamp);
+
 /// rviz markers of the scored frontiers of `plan` on `grid`: the cells of each (the
 /// chosen one green, others orange, brighter for higher scores) at height z, and its
 /// score as text above its centroid.
