@@ -8,6 +8,7 @@ ssmi_planner:                   # roam/SsmiPlanner: Alg. 3 on the robot's semant
   objective: ssmi               # "ssmi" (semantic MI), "fsmi" (binary occupancy MI) or "frontier" (size / length)
   frontier_min_cells: 5         # smaller frontiers are noise
   robot_radius: 0.5             # [m] obstacles are inflated by it for A*
+  squeeze_radius: 0.0           # [m] narrower gaps may be passed this far from obstacles (0: off), e.g. footprint_radius + 0.05
   pose_spacing: 1.0             # [m] viewpoints along a candidate path at which its information is counted
   terminal_cost: 1.0            # [m] q(X) of eq. 4.2, added to the path length
   min_goal_distance: 0.8        # [m] frontiers nearer the robot are the unseen ground around it
@@ -48,6 +49,7 @@ viewpoint_optimizer:            # roam/ViewpointOptimizer: Alg. 4 from the plann
   max_step: 0.5                 # [m] longest step of one pose per iteration (l psi in nats/m is unbounded)
   max_halvings: 4               # a step that lowers f is halved this often before Alg. 4 ends
   robot_radius: 0.5             # [m] inflation for the A* path from viewpoint to viewpoint
+  squeeze_radius: 0.0           # [m] as ssmi_planner's
   max_shift: 1.0                # [m] a viewpoint too close to an obstacle moves at most this far to a driveable cell
   sensor_type: pinhole          # exp3d only: the sensor's rays (as ssmi_planner's), mounted at ~sensor_frame (tf)
   camera_width: 160
@@ -71,6 +73,7 @@ path_follower:                  # roam/PathFollower: pure pursuit along planned_
   goal_tolerance: 0.25          # [m]
   yaw_tolerance: 0.1            # [rad]
   robot_radius: 0.5             # [m] inflation for blocked checks and local A*
+  squeeze_radius: 0.0           # [m] as ssmi_planner's: blocked only where the path comes this close to an obstacle
   # footprint_radius:           # [m] the base's own radius; default robot_radius - 0.1
   safety_horizon: 0.6           # [s] each command must keep the footprint clear this long
   check_distance: 3.0           # [m] of path ahead checked against every new projected_map

@@ -15,6 +15,8 @@
   <arg name="optimize_viewpoints" default="false" doc="refine the planner's path by gradient ascent on SE(3) (roam/ViewpointOptimizer)"/>
   <arg name="robot_radius" default="0.5" doc="[m] how far paths keep from obstacles (inflation of A*)"/>
   <arg name="footprint_radius" default="0.4" doc="[m] the base's own radius (safety check of every command)"/>
+  <arg name="squeeze_radius" default="0.0"
+       doc="[m] through gaps narrower than robot_radius allows, paths may squeeze down to this, e.g. footprint_radius + 0.05 (0: never)"/>
   <arg name="max_linear_speed" default="0.5" doc="[m/s]"/>
   <arg name="auto_start" default="true" doc="plan by itself once map and pose are known (else call ssmi_planner/plan)"/>
   <arg name="exploration_config" default="$(find roam)/config/exploration.yaml" doc="planner and follower parameters"/>
@@ -32,6 +34,7 @@
       <param name="world_frame" value="$(arg world_frame)"/>
       <param name="objective" value="$(arg objective)"/>
       <param name="robot_radius" value="$(arg robot_radius)"/>
+      <param name="squeeze_radius" value="$(arg squeeze_radius)"/>
       <param name="footprint_radius" value="$(arg footprint_radius)"/>
       <param name="auto_start" value="$(arg auto_start)"/>
       <remap from="planned_path" to="frontier_path" if="$(arg optimize_viewpoints)"/>
@@ -41,10 +44,12 @@
       <param name="robot_id" value="$(arg robot_id)"/>
       <param name="world_frame" value="$(arg world_frame)"/>
       <param name="robot_radius" value="$(arg robot_radius)"/>
+      <param name="squeeze_radius" value="$(arg squeeze_radius)"/>
     </node>
     <node pkg="nodelet" type="nodelet" name="path_follower" args="load roam/PathFollower mapping_manager" output="screen">
       <param name="world_frame" value="$(arg world_frame)"/>
       <param name="robot_radius" value="$(arg robot_radius)"/>
+      <param name="squeeze_radius" value="$(arg squeeze_radius)"/>
       <param name="footprint_radius" value="$(arg footprint_radius)"/>
       <param name="max_linear_speed" value="$(arg max_linear_speed)"/>
     </node>

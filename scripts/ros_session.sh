@@ -2,7 +2,8 @@
 # its own roscore on a free port, background processes tracked by PID and stopped in
 # reverse order on exit or Ctrl-C. Sourced after common.sh; the caller sets
 # session_name (for messages) and may define session_on_failure (runs when the script
-# fails, before the processes stop).
+# fails, before the processes stop). With ROAM_KEEP_LOGS=DIR in the environment the
+# session's logs (the spawned processes' output, ROS logs) are copied to DIR at the end.
 #
 #   session_start              temp dir $session_tmp, roscore, ROS_MASTER_URI exported
 #   session_spawn NAME SIG CMD...  runs CMD in the background, log $session_tmp/NAME.log;
@@ -34,6 +35,9 @@ session_cleanup() {
   for ((i = ${#session_pids[@]} - 1; i >= 0; i--)); do
     [ -n "${session_pids[i]}" ] && session_kill "${session_pids[i]}" "${session_signals[i]}" "${session_names[i]}"
   done
+  if [ -n "${ROAM_KEEP_LOGS:-}" ]; then
+    mkdir -p "$ROAM_KEEP_LOGS" && cp -r "$session_tmp"/. "$ROAM_KEEP_LOGS"/ && echo "== logs kept in $ROAM_KEEP_LOGS"
+  fi
   rm -rf "$session_tmp"
 }
 

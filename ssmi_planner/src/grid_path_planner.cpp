@@ -13,10 +13,13 @@ namespace roam {
 GridPathPlanner::GridPathPlanner(const OccupancyGrid2D& grid, const GridPathOptions& options)
     : grid_(grid),
       clear_(static_cast<size_t>(grid.width) * grid.height, 0),
+      tight_(clear_.size(), 0),
       near_(clear_.size(), 0),
       penalty_(clear_.size(), 0.0f) {
   if (!(options.robot_radius >= 0.0) || !(options.clearance_margin >= 0.0) || !(options.clearance_weight >= 0.0))
     throw std::invalid_argument("GridPathOptions: robot_radius, clearance_margin and clearance_weight must not be negative");
+  if (!(options.squeeze_radius >= 0.0 && options.squeeze_radius <= options.robot_radius))
+    throw std::invalid_argument("GridPathOptions: squeeze_radius must be in [0, robot_radius]");
   if (grid.width == 0 || grid.height == 0) return;
   // Distance of every cell to the nearest occupied cell. Unknown cells are not
   // entered but not inflated either, so paths can reach the frontiers next to them.
@@ -28,13 +31,16 @@ GridPathPlanner::GridPathPlanner(const OccupancyGrid2D& grid, const GridPathOpti
   cv::distanceTransform(not_occupied, distance, cv::DIST_L2, cv::DIST_MASK_PRECISE);
   // distanceTransform measures to the nearest occupied cell centre, in cells.
   const float needed = static_cast<float>(options.robot_radius / grid.resolution);
+  const float hard = options.squeeze_radius > 0.0 ? static_cast<float>(options.squeeze_radius / grid.resolution) : needed;
   const float margin = static_cast<float>(options.clearance_margin / grid.resolution);
   for (int y = 0; y < grid.height; ++y)
     for (int x = 0; x < grid.width; ++x) {
       const size_t i = static_cast<size_t>(y) * grid.width + x;
       const float d = distance.at<float>(y, x);
-      near_[i] = d <= needed;
-      clear_[i] = grid.at(x, y) == OccupancyGrid2D::kFree && !near_[i];
+      const bool free = grid.at(x, y) == OccupancyGrid2D::kFree;
+      near_[i] = d <= hard;
+      clear_[i] = free && d > needed;
+      tight_[i] = free && !clear_[i] && !near_[i];
       if (margin > 0.0f && d < needed + margin)
         penalty_[i] = static_cast<float>(options.clearance_weight) * std::min(1.0f, (needed + margin - d) / margin);
     }
@@ -69,9 +75,14 @@ std::vector<uint8_t> GridPathPlanner::reachableFrom(const Eigen::Vector2i& start
 }
 
 bool GridPathPlanner::mayStep(const Eigen::Vector2i& from, const Eigen::Vector2i& to) const {
-  if (traversable(to)) return true;
+  if (traversable(to) || tight(to)) return true;
   const bool inside = to.x() >= 0 && to.y() >= 0 && to.x() < grid_.width && to.y() < grid_.height;
-  return inside && !traversable(from) && grid_.at(to.x(), to.y()) == OccupancyGrid2D::kFree;
+  return inside && !traversable(from) && !tight(from) && grid_.at(to.x(), to.y()) == OccupancyGrid2D::kFree;
+}
+
+bool GridPathPlanner::tight(const Eigen::Vector2i& c) const {
+  return c.x() >= 0 && c.y() >= 0 && c.x() < grid_.width && c.y() < grid_.height &&
+         tight_[static_cast<size_t>(c.y()) * grid_.width + c.x()];
 }
 
 bool GridPathPlanner::traversable(const Eigen::Vector2i& c) const {
@@ -114,8 +125,10 @@ std::vector<Eigen::Vector2i> GridPathPlanner::plan(const Eigen::Vector2i& start,
         const Eigen::Vector2i n(c.x() + dx, c.y() + dy);
         if (!inside(n) || (!mayStep(c, n) && index(n) != target)) continue;
         // Never below the step's length, so the octile heuristic stays admissible.
-        const double escape = traversable(n) || index(n) == target ? 1.0 : kEscapeCostFactor;
-        const double step = ((dx && dy) ? std::sqrt(2.0) : 1.0) * (1.0 + penalty_[index(n)]) * escape;
+        const double factor = traversable(n) || index(n) == target ? 1.0
+                              : tight(n)                          ? kSqueezeCostFactor
+                                                                  : kEscapeCostFactor;
+        const double step = ((dx && dy) ? std::sqrt(2.0) : 1.0) * (1.0 + penalty_[index(n)]) * factor;
         if (cost[current] + step < cost[index(n)]) {
           cost[index(n)] = cost[current] + step;
           parent[index(n)] = static_cast<int64_t>(current);

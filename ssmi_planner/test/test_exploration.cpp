@@ -106,6 +106,46 @@ TEST(GridPathPlanner, ARobotInsideTheInflationCanLeaveIt) {
   for (size_t i = 0; i + 1 < in.size(); ++i) EXPECT_TRUE(planner.traversable(in[i])) << i;
 }
 
+TEST(GridPathPlanner, SqueezesThroughAGapOnlyWhenNoRoomierWayExists) {
+  // A wall across the grid at x = 20 with a 5-cell (1 m) gap at y = 8..12: its middle
+  // cell is 0.6 m from the wall, less than the 0.7 m robot radius.
+  OccupancyGrid2D g = grid(40, 21, OccupancyGrid2D::kFree);
+  setRect(g, 20, 0, 21, 8, OccupancyGrid2D::kOccupied);
+  setRect(g, 20, 13, 21, 21, OccupancyGrid2D::kOccupied);
+  GridPathOptions options;
+  options.robot_radius = 0.7;
+  options.clearance_margin = 0.0;
+  EXPECT_TRUE(GridPathPlanner(g, options).plan({5, 10}, {35, 10}).empty());
+  options.squeeze_radius = 0.45;  // a 0.35 m base with a margin
+  const GridPathPlanner squeezing(g, options);
+  const auto path = squeezing.plan({5, 10}, {35, 10});
+  ASSERT_FALSE(path.empty());
+  int tight_cells = 0;
+  for (const auto& c : path) {
+    EXPECT_FALSE(squeezing.nearObstacle(c)) << c.transpose();
+    tight_cells += squeezing.tight(c);
+  }
+  EXPECT_GT(tight_cells, 0);
+  EXPECT_TRUE(squeezing.tight({20, 10}));
+  EXPECT_FALSE(squeezing.traversable({20, 10}));
+  EXPECT_TRUE(squeezing.nearObstacle({20, 8}));  // 0.4 m from the wall's end
+  EXPECT_TRUE(squeezing.reachableFrom({5, 10})[10 * 40 + 35]);
+  // A gap narrower than the squeeze radius stays closed.
+  options.squeeze_radius = 0.65;
+  EXPECT_TRUE(GridPathPlanner(g, options).plan({5, 10}, {35, 10}).empty());
+
+  // With a roomy way around (the wall ends at y = 16, 4 cells short of the top) the
+  // path takes it, as long as the detour costs less than ten times the squeeze.
+  setRect(g, 20, 16, 21, 21, OccupancyGrid2D::kFree);
+  options.squeeze_radius = 0.45;
+  const GridPathPlanner around(g, options);
+  const auto detour = around.plan({5, 10}, {35, 10});
+  ASSERT_FALSE(detour.empty());
+  for (const auto& c : detour) EXPECT_TRUE(around.traversable(c)) << c.transpose();
+  options.squeeze_radius = 0.8;
+  EXPECT_THROW(GridPathPlanner(g, options), std::invalid_argument);
+}
+
 TEST(GridPathPlanner, KeepsClearOfObstaclesWhereItCan) {
   // A 4 m wide hall (y = 1..20) along a wall at y = 0; start and goal 0.4 m from the wall.
   OccupancyGrid2D g = grid(60, 22, OccupancyGrid2D::kFree);

@@ -74,6 +74,7 @@ class PathFollowerNodelet : public nodelet::Nodelet {
     rate_ = positiveParam(pnh, "rate", rate_);
     pose_timeout_ = positiveParam(pnh, "pose_timeout", pose_timeout_);
     grid_options_.robot_radius = nonNegativeParam(pnh, "robot_radius", grid_options_.robot_radius);
+    grid_options_.squeeze_radius = squeezeRadiusFromRos(pnh, grid_options_.robot_radius);
     footprint_radius_ =
         nonNegativeParam(pnh, "footprint_radius", std::max(0.0, grid_options_.robot_radius - 0.1));
     trail_ = RobotTrail(footprint_radius_);

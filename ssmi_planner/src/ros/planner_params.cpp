@@ -8,6 +8,12 @@
 
 namespace roam {
 
+double squeezeRadiusFromRos(const ros::NodeHandle& nh, double robot_radius) {
+  const double squeeze = nonNegativeParam(nh, "squeeze_radius", 0.0);
+  if (squeeze > robot_radius) badParam("squeeze_radius", "must not exceed ~robot_radius");
+  return squeeze;
+}
+
 ExplorationSupervisorOptions supervisorOptionsFromRos(const ros::NodeHandle& nh) {
   ExplorationSupervisorOptions o;
   ExplorationOptions& e = o.exploration;
@@ -20,6 +26,7 @@ ExplorationSupervisorOptions supervisorOptionsFromRos(const ros::NodeHandle& nh)
   }
   e.frontiers.min_cells = intParamAtLeast(nh, "frontier_min_cells", e.frontiers.min_cells, 1);
   e.path.robot_radius = nonNegativeParam(nh, "robot_radius", e.path.robot_radius);
+  e.path.squeeze_radius = squeezeRadiusFromRos(nh, e.path.robot_radius);
   e.pose_spacing = positiveParam(nh, "pose_spacing", e.pose_spacing);
   nh.param("terminal_cost", e.terminal_cost, e.terminal_cost);
   if (!(e.terminal_cost > 0.0)) badParam("terminal_cost", "must be positive (it keeps the score finite)");
@@ -136,6 +143,7 @@ ViewpointOptimizerOptions viewpointOptimizerOptionsFromRos(const ros::NodeHandle
 ViewpointPathOptions viewpointPathOptionsFromRos(const ros::NodeHandle& nh) {
   ViewpointPathOptions o;
   o.path.robot_radius = nonNegativeParam(nh, "robot_radius", o.path.robot_radius);
+  o.path.squeeze_radius = squeezeRadiusFromRos(nh, o.path.robot_radius);
   nh.param("max_shift", o.max_shift, o.max_shift);
   if (!(o.max_shift >= 0.0) || !std::isfinite(o.max_shift)) badParam("max_shift", "must be finite and not negative");
   return o;

@@ -14,8 +14,11 @@ namespace roam {
 // Readers of the planner nodelets' private parameters; each throws
 // std::invalid_argument naming the parameter when one is malformed or out of range.
 
+/// ~squeeze_radius (default 0: off; at most `robot_radius`): GridPathOptions::squeeze_radius.
+double squeezeRadiusFromRos(const ros::NodeHandle& private_nh, double robot_radius);
+
 /// ~objective ("ssmi" | "fsmi" | "frontier"), ~frontier_min_cells, ~robot_radius,
-/// ~pose_spacing, ~terminal_cost, ~min_goal_distance, ~shared_near_range,
+/// ~squeeze_radius, ~pose_spacing, ~terminal_cost, ~min_goal_distance, ~shared_near_range,
 /// ~max_approach_distance, ~footprint_radius (default: ~robot_radius),
 /// ~look_around_spacing, ~look_around_steps, ~give_up_after.
 ExplorationSupervisorOptions supervisorOptionsFromRos(const ros::NodeHandle& private_nh);
@@ -38,7 +41,7 @@ PurePursuitOptions purePursuitOptionsFromRos(const ros::NodeHandle& private_nh);
 /// ~min_improvement, ~max_step, ~max_halvings. Defaults: Sec. 5.5 (the library's).
 ViewpointOptimizerOptions viewpointOptimizerOptionsFromRos(const ros::NodeHandle& private_nh);
 
-/// ~robot_radius, ~max_shift: the follower's path through the optimised viewpoints.
+/// ~robot_radius, ~squeeze_radius, ~max_shift: the follower's path through the optimised viewpoints.
 ViewpointPathOptions viewpointPathOptionsFromRos(const ros::NodeHandle& private_nh);
 
 }  // namespace roam
