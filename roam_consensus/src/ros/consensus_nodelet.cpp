@@ -60,11 +60,6 @@ size_t wireBytes(const M& msg) {
   return ros::serialization::serializationLength(msg);
 }
 
-PlanarPose planar(const Eigen::Isometry3d& pose) {
-  const Eigen::Vector3d x_axis = pose.linear().col(0);
-  return {pose.translation().x(), pose.translation().y(), std::atan2(x_axis.y(), x_axis.x())};
-}
-
 }  // namespace
 
 class ConsensusNodelet : public nodelet::Nodelet {
@@ -81,11 +76,10 @@ class ConsensusNodelet : public nodelet::Nodelet {
     while (!ns.empty() && ns.front() == '/') ns.erase(ns.begin());
     try {
       options_ = consensusOptionsFromRos(pnh, ns);
-      std::string mapping_node;
-      pnh.param("mapping_node", mapping_node, std::string("semantic_mapping"));
-      const ros::NodeHandle mapper(nh, mapping_node);
-      map_options_ = mapOptionsFromRos(mapper);
-      projection_ = projectionFromRos(mapper, map_options_.palette);
+      const MapperDescription mapper = mapperDescriptionFromRos(nh, pnh);
+      map_topic_ = mapper.map_topic;
+      map_options_ = mapper.map_options;
+      projection_ = mapper.projection;
       exploration_ = supervisorOptionsFromRos(pnh);
       pattern_ = sensorPatternFromRos(pnh);
       path_options_ = viewpointPathOptionsFromRos(pnh);
@@ -113,7 +107,7 @@ class ConsensusNodelet : public nodelet::Nodelet {
     team_poses_.resize(team_size);
     phi_.assign(team_size, std::nullopt);
 
-    own_map_ = std::make_unique<SemanticMapSource>(nh, "semantic_octomap", map_options_);
+    own_map_ = std::make_unique<SemanticMapSource>(nh, map_topic_, map_options_);
     team_map_ = std::make_shared<SharedSemanticMap>(std::make_unique<SemanticOcTree>(map_options_));
     team_map_name_ = nh.resolveName("team_octomap");
     SharedMapDirectory::instance().offer(team_map_name_, team_map_);
@@ -386,7 +380,7 @@ class ConsensusNodelet : public nodelet::Nodelet {
   /// viewpoints); where none leads anywhere it looks around on the spot.
   void finishRound() {
     ledger_->finishPlanning();
-    const PlanarPose start = planar(*team_poses_[options_.self]);
+    const PlanarPose start = planarPoseOf(*team_poses_[options_.self]);
     std::vector<PlanarPose> poses = pathThroughViewpoints(grid_, start, planner_->ownTrajectory(), path_options_).poses;
     bool moves = false;
     for (const PlanarPose& p : poses) moves = moves || (p.position() - start.position()).norm() > map_options_.resolution;
@@ -454,6 +448,7 @@ class ConsensusNodelet : public nodelet::Nodelet {
 
   // parameters
   ConsensusNodeOptions options_;
+  std::string map_topic_;  ///< the mapper's (its own observations)
   SemanticOcTreeOptions map_options_;
   GridProjectionOptions projection_;
   ExplorationSupervisorOptions exploration_;
