@@ -28,6 +28,7 @@ plan_iteration_period: 0.2      # [s] between iterations; every iteration's plan
 ready_fraction: 0.4             # thresh_p
 silence_timeout: 5.0            # [s] a robot not heard of for longer is not ready, not counted
 plan_timeout: 30.0              # [s] a plan still executing after this counts as finished
+row_seen_radius: 1.0            # [m] no unknown ground this close to the row's last viewpoint: ready while driving
 
 # The network edge
 max_map_bytes: 8388608          # larger map messages are dropped (8 MiB)

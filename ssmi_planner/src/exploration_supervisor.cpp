@@ -54,13 +54,8 @@ bool ExplorationSupervisor::goalExplored(const OccupancyGrid2D& grid) const {
   if (!goal_) return false;
   int gx, gy;
   if (!grid.cellOf(goal_->x(), goal_->y(), gx, gy)) return false;
-  if (grid.at(gx, gy) != OccupancyGrid2D::kFree) return true;
-  // The grid spans only what the map knows: beyond its edge is unknown too.
-  for (int y = gy - 1; y <= gy + 1; ++y)
-    for (int x = gx - 1; x <= gx + 1; ++x)
-      if (x < 0 || y < 0 || x >= grid.width || y >= grid.height || grid.at(x, y) == OccupancyGrid2D::kUnknown)
-        return false;
-  return true;
+  // No unknown 8-neighbour left (1.5 cells reach the diagonal ones).
+  return grid.at(gx, gy) != OccupancyGrid2D::kFree || !unknownNear(grid, *goal_, 1.5 * grid.resolution);
 }
 
 }  // namespace roam

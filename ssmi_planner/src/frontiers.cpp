@@ -2,6 +2,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include <cmath>
 #include <limits>
 
 namespace roam {
@@ -49,6 +50,20 @@ std::vector<Frontier> findFrontiers(const OccupancyGrid2D& grid, const FrontierO
     frontiers.push_back(std::move(f));
   }
   return frontiers;
+}
+
+bool unknownNear(const OccupancyGrid2D& grid, const Eigen::Vector2d& point, double radius) {
+  const int reach = static_cast<int>(std::ceil(radius / grid.resolution));
+  int px, py;
+  const bool inside = grid.cellOf(point.x(), point.y(), px, py);
+  if (!inside) return true;
+  for (int y = py - reach; y <= py + reach; ++y)
+    for (int x = px - reach; x <= px + reach; ++x) {
+      if (std::hypot(x - px, y - py) * grid.resolution > radius) continue;
+      if (x < 0 || y < 0 || x >= grid.width || y >= grid.height || grid.at(x, y) == OccupancyGrid2D::kUnknown)
+        return true;
+    }
+  return false;
 }
 
 }  // namespace roam

@@ -44,6 +44,16 @@ TEST(Frontiers, BoundaryOfFreeSpaceWithUnknown) {
   EXPECT_EQ(findFrontiers(g, options).size(), 2u);
 }
 
+TEST(Frontiers, UnknownNearAPointWithinARadiusOrBeyondTheGrid) {
+  OccupancyGrid2D g = grid(20, 20, OccupancyGrid2D::kFree);
+  setRect(g, 15, 10, 16, 11, OccupancyGrid2D::kUnknown);  // one unknown cell at (3.1, 2.1)
+  EXPECT_TRUE(unknownNear(g, {2.1, 2.1}, 1.0));
+  EXPECT_FALSE(unknownNear(g, {2.1, 2.1}, 0.9));
+  EXPECT_FALSE(unknownNear(g, {1.1, 1.1}, 1.0));
+  EXPECT_TRUE(unknownNear(g, {0.1, 1.1}, 0.2));   // the grid's edge is 0.1 m away
+  EXPECT_TRUE(unknownNear(g, {-1.0, 1.0}, 0.0));  // outside the grid
+}
+
 TEST(GridPathPlanner, ShortestPathsAroundInflatedObstacles) {
   OccupancyGrid2D g = grid(40, 20, OccupancyGrid2D::kFree);
   GridPathOptions options;

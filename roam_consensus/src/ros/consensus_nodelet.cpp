@@ -46,6 +46,7 @@
 #include "semantic_octomap/ros/mapping_params.h"
 #include "semantic_octomap/ros/reason_throttle.h"
 #include "semantic_octomap/ros/semantic_map_source.h"
+#include "ssmi_planner/frontiers.h"
 #include "ssmi_planner/robot_trail.h"
 #include "ssmi_planner/ros/planner_conversions.h"
 #include "ssmi_planner/ros/planner_params.h"
@@ -331,9 +332,22 @@ class ConsensusNodelet : public nodelet::Nodelet {
                    static_cast<unsigned long long>(ledger_->round()), options_.plan_timeout);
       plan_finished_ = true;
     }
+    if (!plan_finished_ && row_end_ && rowSeen()) {
+      NODELET_INFO("round %llu: the end of the own row has been seen: ready for the next round while driving",
+                   static_cast<unsigned long long>(ledger_->round()));
+      plan_finished_ = true;
+    }
     // CHECKREADY (line 2) needs the robot's pose and sensor to plan from.
     const bool ready = plan_finished_ && pose && mount_known_ && own_map_->map();
     if (const uint64_t round = ledger_->update(ready, now)) startRound(round);
+  }
+
+  /// Whether the team map shows no unknown ground within ~row_seen_radius of the own
+  /// row's last viewpoint (as roam/SsmiPlanner re-plans once its goal has been seen).
+  bool rowSeen() {
+    return team_map_->read([&](const SemanticOcTree& team) {
+      return !unknownNear(trail_->applyTo(projectToGrid(team, projection_)), *row_end_, options_.row_seen_radius);
+    });
   }
 
   /// Alg. 7 line 1 on the team map.
@@ -391,6 +405,8 @@ class ConsensusNodelet : public nodelet::Nodelet {
     }
     const nav_msgs::Path path = toPathMsg(poses, options_.world_frame, ros::Time::now());
     last_path_stamp_ = path.header.stamp;
+    row_end_.reset();
+    if (moves) row_end_ = poses.back().position();
     plan_sent_ = clock();
     plan_finished_ = false;
     path_pub_.publish(path);
@@ -480,6 +496,7 @@ class ConsensusNodelet : public nodelet::Nodelet {
   double plan_disagreement_ = 0.0;
   double integrate_ms_ = 0.0;  ///< the last integration and team map, under the mapper's read lock
   std::optional<ros::Time> last_path_stamp_;
+  std::optional<Eigen::Vector2d> row_end_;  ///< the last viewpoint of the row being driven
   ReasonThrottle log_throttle_{5.0};
 
   // ROS

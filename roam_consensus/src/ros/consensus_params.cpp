@@ -88,6 +88,7 @@ ConsensusNodeOptions consensusOptionsFromRos(const ros::NodeHandle& nh, const st
   o.plan_publish_period = positiveParam(nh, "plan_publish_period", o.plan_publish_period);
   o.plan_iteration_period = positiveParam(nh, "plan_iteration_period", o.plan_iteration_period);
   o.plan_timeout = positiveParam(nh, "plan_timeout", o.plan_timeout);
+  o.row_seen_radius = nonNegativeParam(nh, "row_seen_radius", o.row_seen_radius);
   o.max_map_bytes = bytesParam(nh, "max_map_bytes", o.max_map_bytes);
   o.max_message_bytes = bytesParam(nh, "max_message_bytes", o.max_message_bytes);
   nh.param("peer_prefix", o.peer_prefix, o.peer_prefix);

@@ -24,6 +24,10 @@ struct FrontierOptions {
 /// dilating the unknown mask, OpenCV); they are grouped into 8-connected components.
 std::vector<Frontier> findFrontiers(const OccupancyGrid2D& grid, const FrontierOptions& options);
 
+/// Whether a cell within `radius` [m] of `point` is unknown; beyond the grid's edge
+/// counts as unknown (the grid spans only what the map knows).
+bool unknownNear(const OccupancyGrid2D& grid, const Eigen::Vector2d& point, double radius);
+
 /// Centre of a grid cell in metres.
 Eigen::Vector2d cellCentre(const OccupancyGrid2D& grid, const Eigen::Vector2i& cell);
 
