@@ -33,3 +33,7 @@ semantic_mapping:               # roam/SemanticMapping: labelled clouds + tf2 ->
   tf_timeout: 0.5               # [s] a cloud whose transform is still missing then is dropped
   compress_map: true            # zstd-compress the semantic_octomap payload
   queue_size: 5                 # clouds waiting for their transform
+  map_file: ""                  # .ot where the map persists across restarts; "" none
+  load_on_start: false          # resume from map_file
+  save_on_shutdown: false       # save to map_file when unloaded
+  autosave_period: 0.0          # [s] save to map_file this often when changed; 0 never

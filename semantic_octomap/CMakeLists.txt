@@ -21,6 +21,7 @@ add_library(roam_semantic_octomap
   src/grid_projection.cpp
   src/occupied_cells.cpp
   src/shared_semantic_map.cpp
+  src/map_file.cpp
 )
 target_include_directories(roam_semantic_octomap PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}/include ${OCTOMAP_INCLUDE_DIRS})
@@ -54,8 +55,9 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_depth_projection test/test_depth_projection.cpp)
   catkin_add_gtest(test_map_views test/test_map_views.cpp)
   catkin_add_gtest(test_shared_semantic_map test/test_shared_semantic_map.cpp)
+  catkin_add_gtest(test_map_file test/test_map_file.cpp)
   foreach(t test_semantic_log_odds test_semantic_octree test_labelled_cloud_integrator test_map_codec
-            test_real_scan_vs_octree test_depth_projection test_map_views test_shared_semantic_map)
+            test_real_scan_vs_octree test_depth_projection test_map_views test_shared_semantic_map test_map_file)
     target_link_libraries(${t} roam_semantic_octomap GTest::gtest_main)
     target_compile_definitions(${t} PRIVATE ROAM_SHARED_DIR="${ROAM_SHARED_DIR}")
   endforeach()

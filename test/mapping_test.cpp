@@ -5,7 +5,8 @@
 //    synthetic_scene.h): surfaces the camera saw are occupied with the right class,
 //    the air in front of the walls is free;
 //  - the projected map: obstacles, driveable floor, unseen space;
-//  - save_map -> reset -> load_map gives the same map; bad files leave it alone;
+//  - save_map -> reset -> load_map gives the same map; bad files leave it alone; a
+//    mapper loaded later resumes from ~map_file, autosaves and saves on shutdown;
 //  - bad inputs (clouds without fields, NaN only, unknown frame, wrong image encoding
 //    or size) are dropped with an error on /rosout, and the nodelet carries on.
 // Every wait has a timeout, so a broken nodelet fails the test instead of hanging it.
@@ -14,6 +15,8 @@
 #include <roam/GetSemanticOctomap.h>
 #include <roam/LoadMap.h>
 #include <roam/MapStats.h>
+#include <nodelet/NodeletLoad.h>
+#include <nodelet/NodeletUnload.h>
 #include <roam/SaveMap.h>
 #include <ros/ros.h>
 #include <rosbag/bag.h>
@@ -604,6 +607,94 @@ TEST(Mapping, SaveResetLoadGivesTheSameMap) {
     EXPECT_EQ(now.map_version, after.map_version);
     EXPECT_TRUE(*decodeMap(now) == *tree_before);
   }
+  fs::remove_all(dir);
+}
+
+/// Loads another roam/SemanticMapping, named `name` (in a namespace of its own, so its
+/// topics and shared map stay apart from robot1's), into robot1's manager with robot1's
+/// mapping parameters plus `extra` (~map_file etc.).
+bool loadMapper(const std::string& name, const std::map<std::string, XmlRpc::XmlRpcValue>& extra) {
+  XmlRpc::XmlRpcValue params;
+  if (!ros::param::get(kMapping, params)) return false;
+  for (const auto& [key, value] : extra) params[key] = value;
+  ros::param::set(name, params);
+  nodelet::NodeletLoad load;
+  load.request.name = name;
+  load.request.type = "roam/SemanticMapping";
+  return ros::service::call(kNs + "/mapping_manager/load_nodelet", load) && load.response.success;
+}
+
+bool unloadMapper(const std::string& name) {
+  nodelet::NodeletUnload unload;
+  unload.request.name = name;
+  return ros::service::call(kNs + "/mapping_manager/unload_nodelet", unload) && unload.response.success;
+}
+
+std::unique_ptr<roam::SemanticOcTree> mapOf(const std::string& mapper) {
+  roam::GetSemanticOctomap srv;
+  if (!ros::service::waitForService(mapper + "/get_map", ros::Duration(kConnectTimeout)) ||
+      !ros::service::call(mapper + "/get_map", srv))
+    return nullptr;
+  return decodeMap(srv.response.map);
+}
+
+/// The same leaves and semantics (load_map brings a file in without its colours).
+bool sameLeaves(const roam::SemanticOcTree& a, const roam::SemanticOcTree& b) {
+  const roam::MapEncodeOptions raw{false, 0, false};
+  return roam::MapCodec::encode(a, raw) == roam::MapCodec::encode(b, raw);
+}
+
+std::unique_ptr<roam::SemanticOcTree> mapInFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return in ? roam::SemanticOcTree::read(in) : nullptr;
+}
+
+TEST(Mapping, ResumesFromItsFileAutosavesAndSavesOnShutdown) {
+  ASSERT_TRUE(harness->ensurePlayed());
+  const fs::path dir = fs::temp_directory_path() / ("roam_mapping_persist_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const std::string seen = (dir / "seen.ot").string(), resumed = (dir / "resumed.ot").string(),
+                    autosaved = (dir / "autosaved.ot").string();
+  roam::SaveMap save;
+  save.request.path = seen;
+  ASSERT_TRUE(ros::service::call(kMapping + "/save_map", save));
+  ASSERT_TRUE(save.response.success) << save.response.message;
+  const std::unique_ptr<roam::SemanticOcTree> room = mapInFile(seen);
+  ASSERT_TRUE(room && room->getNumLeafNodes() > 0);
+  fs::copy_file(seen, resumed);
+
+  // A restarted mapper resumes from ~map_file ...
+  const std::string restarted = "/restarted/semantic_mapping";
+  ASSERT_TRUE(loadMapper(restarted, {{"map_file", resumed}, {"load_on_start", true}, {"save_on_shutdown", true}}));
+  std::unique_ptr<roam::SemanticOcTree> map = mapOf(restarted);
+  ASSERT_TRUE(map);
+  EXPECT_TRUE(sameLeaves(*map, *room)) << "the restarted mapper did not resume from its file";
+  // ... and writes what it holds when it is unloaded (here: emptied by reset).
+  std_srvs::Empty reset;
+  ASSERT_TRUE(ros::service::call(restarted + "/reset", reset));
+  ASSERT_TRUE(unloadMapper(restarted));
+  map = mapInFile(resumed);
+  ASSERT_TRUE(map);
+  EXPECT_EQ(map->getNumLeafNodes(), 0u) << "the map was not saved on shutdown";
+
+  // Autosave: a changed map reaches the file within a period; no temporary remains.
+  const std::string saving = "/autosaving/semantic_mapping";
+  ASSERT_TRUE(loadMapper(saving, {{"map_file", autosaved}, {"autosave_period", 0.5}}));
+  ASSERT_TRUE(mapOf(saving));
+  roam::LoadMap load;
+  load.request.path = seen;
+  ASSERT_TRUE(ros::service::call(saving + "/load_map", load));
+  ASSERT_TRUE(load.response.success) << load.response.message;
+  EXPECT_TRUE(waitFor(
+      [&] {
+        const std::unique_ptr<roam::SemanticOcTree> file = fs::exists(autosaved) ? mapInFile(autosaved) : nullptr;
+        return file && sameLeaves(*file, *room);
+      },
+      5.0))
+      << "no autosave within 5 s";
+  ASSERT_TRUE(unloadMapper(saving));
+  for (const auto& entry : fs::directory_iterator(dir))
+    EXPECT_EQ(entry.path().string().find(".tmp"), std::string::npos) << entry.path() << " was left behind";
   fs::remove_all(dir);
 }
 

@@ -138,6 +138,12 @@ MappingParams MappingParams::fromRos(const ros::NodeHandle& nh) {
   if (!(p.tf_timeout >= 0.0)) badParam("tf_timeout", "must not be negative");
   nh.param("compress_map", p.compress_map, p.compress_map);
   nh.param("queue_size", p.queue_size, p.queue_size);
+  nh.param("map_file", p.map_file, p.map_file);
+  nh.param("load_on_start", p.load_on_start, p.load_on_start);
+  nh.param("save_on_shutdown", p.save_on_shutdown, p.save_on_shutdown);
+  p.autosave_period = nonNegativeParam(nh, "autosave_period", p.autosave_period);
+  if (p.map_file.empty() && (p.load_on_start || p.save_on_shutdown || p.autosave_period > 0.0))
+    badParam("map_file", "must name a file for ~load_on_start, ~save_on_shutdown or ~autosave_period");
   if (p.queue_size < 1) badParam("queue_size", "must be at least 1");
   if (p.world_frame.empty()) badParam("world_frame", "must not be empty");
   return p;

@@ -27,6 +27,7 @@
 #include <mutex>
 
 #include "semantic_octomap/map_codec.h"
+#include "semantic_octomap/map_file.h"
 #include "semantic_octomap/map_statistics.h"
 #include "semantic_octomap/occupied_cells.h"
 #include "semantic_octomap/shared_semantic_map.h"
@@ -39,7 +40,9 @@ namespace roam {
 class SemanticMappingNodelet : public nodelet::Nodelet {
  public:
   ~SemanticMappingNodelet() override {
-    if (map_) SharedMapDirectory::instance().withdraw(map_name_, map_.get());
+    if (!map_) return;
+    if (params_.save_on_shutdown) saveToMapFile("on shutdown");
+    SharedMapDirectory::instance().withdraw(map_name_, map_.get());
   }
 
  private:
@@ -89,10 +92,44 @@ class SemanticMappingNodelet : public nodelet::Nodelet {
     });
     publish_timer_ = nh.createWallTimer(ros::WallDuration(1.0 / params_.publish_rate),
                                         [this](const ros::WallTimerEvent&) { publishIfChanged(); });
+    if (params_.load_on_start) loadMapFileOnStart();
+    if (params_.autosave_period > 0.0)
+      autosave_timer_ = nh.createWallTimer(ros::WallDuration(params_.autosave_period), [this](const ros::WallTimerEvent&) {
+        {
+          std::lock_guard<std::mutex> lock(mutex_);
+          if (stats_.map_version == saved_version_) return;
+        }
+        saveToMapFile("autosave");
+      });
     NODELET_INFO("semantic mapping of '%s' in frame '%s': %.2f m voxels, %d classes, K_s = %d, %s insertion",
                  params_.robot_id.c_str(), params_.world_frame.c_str(), params_.map.resolution,
                  params_.map.palette.size(), params_.map.num_stored_classes,
                  params_.insertion.mode == InsertionMode::kFast ? "fast" : "exact");
+  }
+
+  /// ~load_on_start: resume from ~map_file. A missing file is a first start; an
+  /// unreadable one is reported and left alone for a person to look at.
+  void loadMapFileOnStart() {
+    if (!std::ifstream(params_.map_file).good()) {
+      NODELET_INFO("no map in '%s' yet: starting with an empty map", params_.map_file.c_str());
+      return;
+    }
+    try {
+      NODELET_INFO("resumed %zu leaves from '%s'", load(params_.map_file), params_.map_file.c_str());
+    } catch (const std::runtime_error& e) {
+      NODELET_ERROR("cannot resume from '%s', starting with an empty map and leaving the file as it is: %s",
+                    params_.map_file.c_str(), e.what());
+    }
+  }
+
+  /// Saves to ~map_file, logging the outcome (`why`: autosave, on shutdown).
+  void saveToMapFile(const char* why) {
+    try {
+      const size_t leaves = save(params_.map_file);
+      NODELET_INFO("%s: saved %zu leaves to '%s'", why, leaves, params_.map_file.c_str());
+    } catch (const std::runtime_error& e) {
+      NODELET_ERROR("%s to '%s' failed, the map stays in memory: %s", why, params_.map_file.c_str(), e.what());
+    }
   }
 
   void onCloud(const sensor_msgs::PointCloud2ConstPtr& msg) {
@@ -304,53 +341,57 @@ class SemanticMappingNodelet : public nodelet::Nodelet {
   }
 
   bool onSave(roam::SaveMap::Request& req, roam::SaveMap::Response& res) {
-    std::lock_guard<std::mutex> lock(mutex_);
-    // Written under a temporary name and renamed: a crash never leaves half a map.
-    const std::string temporary = req.path + ".tmp";
-    size_t leaves = 0;
-    {
-      std::ofstream file(temporary, std::ios::binary | std::ios::trunc);
-      const bool written = map_->read([&](const SemanticOcTree& tree) {
-        leaves = tree.getNumLeafNodes();
-        return file && tree.write(file) && file.flush();
-      });
-      if (!written) {
-        res.success = false;
-        res.message = "cannot write '" + temporary + "'";
-        std::remove(temporary.c_str());
-        NODELET_ERROR("save_map: %s", res.message.c_str());
-        return true;
-      }
-    }
-    if (std::rename(temporary.c_str(), req.path.c_str()) != 0) {
+    try {
+      const size_t leaves = save(req.path);
+      res.success = true;
+      res.message = "saved " + std::to_string(leaves) + " leaves to '" + req.path + "'";
+      NODELET_INFO("save_map: %s", res.message.c_str());
+    } catch (const std::runtime_error& e) {
       res.success = false;
-      res.message = "cannot rename '" + temporary + "' to '" + req.path + "'";
-      std::remove(temporary.c_str());
+      res.message = e.what();
       NODELET_ERROR("save_map: %s", res.message.c_str());
-      return true;
     }
-    res.success = true;
-    res.message = "saved " + std::to_string(leaves) + " leaves to '" + req.path + "'";
-    NODELET_INFO("save_map: %s", res.message.c_str());
     return true;
   }
 
+  /// Saves the map atomically (writeFileAtomically), mapping on while the file is
+  /// written; returns its leaves. Throws std::runtime_error.
+  size_t save(const std::string& path) {
+    std::string bytes;
+    size_t leaves = 0;
+    uint64_t version = 0;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      bytes = map_->read([&](const SemanticOcTree& tree) {
+        leaves = tree.getNumLeafNodes();
+        return mapFileBytes(tree);
+      });
+      version = stats_.map_version;
+    }
+    writeFileAtomically(path, bytes);
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (path == params_.map_file) saved_version_ = version;
+    return leaves;
+  }
+
   bool onLoad(roam::LoadMap::Request& req, roam::LoadMap::Response& res) {
-    std::unique_ptr<SemanticOcTree> loaded;
     try {
-      loaded = SemanticOcTree::readFile(req.path);
-      const SemanticOcTreeOptions& o = loaded->options();
-      if (o.resolution != params_.map.resolution || !o.palette.sameIds(params_.map.palette) ||
-          o.num_stored_classes != params_.map.num_stored_classes)
-        throw std::runtime_error("the file's map (resolution " + std::to_string(o.resolution) + " m, " +
-                                 std::to_string(o.palette.size()) + " classes, K_s " +
-                                 std::to_string(o.num_stored_classes) + ") does not match this node's parameters");
-    } catch (const std::exception& e) {
+      const size_t leaves = load(req.path);
+      res.success = true;
+      res.message = "loaded " + std::to_string(leaves) + " leaves from '" + req.path + "'";
+      NODELET_INFO("load_map: %s", res.message.c_str());
+    } catch (const std::runtime_error& e) {
       res.success = false;
       res.message = std::string("map kept, load failed: ") + e.what();
       NODELET_ERROR("load_map '%s': %s", req.path.c_str(), res.message.c_str());
-      return true;
     }
+    return true;
+  }
+
+  /// Replaces the map by a file's; returns its leaves. Throws std::runtime_error (the
+  /// map is then unchanged).
+  size_t load(const std::string& path) {
+    const std::unique_ptr<SemanticOcTree> loaded = loadMatchingMapFile(path, params_.map);
     std::lock_guard<std::mutex> lock(mutex_);
     // The node's sensor model stays in force for what is inserted from now on.
     std::vector<uint8_t> bytes = MapCodec::encode(*loaded, MapEncodeOptions{false, 0, false});
@@ -360,10 +401,8 @@ class SemanticMappingNodelet : public nodelet::Nodelet {
       return tree.getNumLeafNodes();
     });
     mapChanged();
-    res.success = true;
-    res.message = "loaded " + std::to_string(leaves) + " leaves from '" + req.path + "'";
-    NODELET_INFO("load_map: %s", res.message.c_str());
-    return true;
+    if (path == params_.map_file) saved_version_ = stats_.map_version;
+    return leaves;
   }
 
   bool onClearBox(roam::BoundingBoxQuery::Request& req, roam::BoundingBoxQuery::Response& res) {
@@ -399,11 +438,12 @@ class SemanticMappingNodelet : public nodelet::Nodelet {
   ros::Subscriber cloud_sub_;
   ros::Publisher map_pub_, markers_pub_, grid_pub_, stats_pub_;
   std::vector<ros::ServiceServer> services_;
-  ros::WallTimer tf_timer_, publish_timer_;
+  ros::WallTimer tf_timer_, publish_timer_, autosave_timer_;
   roam::MapStats stats_;
   ReasonThrottle log_throttle_;
   double total_insert_ms_ = 0.0, total_latency_ms_ = 0.0;
   uint64_t published_version_ = 0;
+  uint64_t saved_version_ = 0;  ///< map_version when ~map_file last held the map
   bool published_once_ = false;
   bool republish_ = false;  ///< a listener connected since the last publication
 };

@@ -25,12 +25,19 @@ struct MappingParams {
   double tf_timeout = 0.5;        ///< [s] a cloud waits at most this long for its transform
   bool compress_map = true;
   int queue_size = 5;
+  /// Where the map persists across restarts (~map_file; empty: nowhere), and when it is
+  /// read and written there (~load_on_start, ~save_on_shutdown, ~autosave_period [s], 0: never).
+  std::string map_file;
+  bool load_on_start = false;
+  bool save_on_shutdown = false;
+  double autosave_period = 0.0;
 
   /// Reads ~world_frame, ~robot_id, ~resolution, ~num_stored_classes,
   /// ~insertion_mode, ~max_range, ~sensor_model/{prob_hit, prob_miss,
   /// label_confidence, clamp_min, clamp_max, prior_occupancy}, ~classes, ~traversable_classes,
   /// ~projection_min_z, ~projection_max_z, ~marker_colour, ~publish_rate,
-  /// ~tf_timeout, ~compress_map, ~queue_size. Throws std::invalid_argument naming the
+  /// ~tf_timeout, ~compress_map, ~queue_size, ~map_file, ~load_on_start,
+  /// ~save_on_shutdown, ~autosave_period. Throws std::invalid_argument naming the
   /// parameter when one is malformed or out of range.
   static MappingParams fromRos(const ros::NodeHandle& private_nh);
 };
