@@ -25,3 +25,8 @@
     <description>The robots' semantic maps scored against the simulated world: coverage, per-class precision / recall, normalised entropy; published per robot and written to CSV.</description>
   </class>
 </library>
+<library path="lib/libroam_alignment_nodelets">
+  <class name="roam/AprilTagAligner" type="roam::AprilTagAlignerNodelet" base_class_type="nodelet::Nodelet">
+    <description>World-frame alignment (Sec. 6.6.3): detects the configured AprilTag in the RGB image (libapriltag), averages N consistent sightings and publishes tf world -> robot_id/odom, a latched aligned flag and the service ~realign.</description>
+  </class>
+</library>

@@ -28,6 +28,18 @@ if(CATKIN_ENABLE_TESTING)
   endforeach()
 endif()
 
-install(TARGETS roam_alignment
+# ROS layer: parameters and message conversions (roam_alignment_ros) and the nodelet.
+add_library(roam_alignment_ros
+  src/ros/aligner_params.cpp
+  src/ros/camera_conversion.cpp
+)
+target_include_directories(roam_alignment_ros PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include ${catkin_INCLUDE_DIRS})
+target_link_libraries(roam_alignment_ros PUBLIC roam_alignment roam_semantic_octomap_ros ${catkin_LIBRARIES})
+
+add_library(roam_alignment_nodelets src/ros/april_tag_aligner_nodelet.cpp)
+target_link_libraries(roam_alignment_nodelets roam_alignment_ros)
+add_dependencies(roam_alignment_nodelets ${roam_EXPORTED_TARGETS})
+
+install(TARGETS roam_alignment roam_alignment_ros roam_alignment_nodelets
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
