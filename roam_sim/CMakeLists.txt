@@ -116,7 +116,7 @@ add_library(roam_sim_nodelets
 )
 target_include_directories(roam_sim_nodelets PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(roam_sim_nodelets roam_sim_ros roam_sim_camera roam_sim_robot roam_sim_metrics
-                      roam_semantic_octomap_ros ${catkin_LIBRARIES})
+                      roam_semantic_octomap_ros roam_alignment ${catkin_LIBRARIES})
 add_dependencies(roam_sim_nodelets ${roam_EXPORTED_TARGETS})
 
 # cmd_vel from a drive script: rosrun roam drive_script square cmd_vel:=/robot1/cmd_vel

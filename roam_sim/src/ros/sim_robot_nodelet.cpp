@@ -2,8 +2,9 @@
 // ROS-free roam_sim core: a labelled voxel world (village / office / OctoMap file, from the
 // ~world* parameters as in roam/GroundTruthMetrics: roam_sim/ros/world_params.h), a
 // roam::sim::DiffDrive base driven by cmd_vel, and the RGB-D-semantic camera
-// (roam::sim::render). Publishes odom, tf (world -> <id>/odom -> <id>/base_link ->
-// <id>/camera), the ground-truth pose and depth / label / RGB images with camera_info.
+// (roam::sim::render). Publishes odom, tf (world -> <id>/odom unless
+// ~publish_world_to_odom is false, <id>/odom -> <id>/base_link -> <id>/camera), the
+// ground-truth pose and depth / label / RGB images with camera_info.
 //
 // The kinematics run on the nodelet's single-threaded queue at ~rate; rendering runs on
 // the multi-threaded queue at ~camera_rate, so a slow frame never delays the base.
@@ -32,6 +33,7 @@
 #include <string>
 #include <vector>
 
+#include "roam_alignment/world_alignment.h"
 #include "roam_sim/april_tag.h"
 #include "roam_sim/camera_model.h"
 #include "roam_sim/diff_drive.h"
@@ -112,13 +114,16 @@ class SimRobotNodelet : public nodelet::Nodelet {
     labels_pub_ = nh.advertise<sensor_msgs::Image>("camera/labels/image", 2);
     rgb_pub_ = nh.advertise<sensor_msgs::Image>("camera/rgb/image", 2);
     info_pub_ = nh.advertise<sensor_msgs::CameraInfo>("camera/depth/camera_info", 2);
+    // The RGB image is registered to the depth image: the same intrinsics, beside it
+    // as image_transport expects (camera/rgb/image + camera/rgb/camera_info).
+    rgb_info_pub_ = nh.advertise<sensor_msgs::CameraInfo>("camera/rgb/camera_info", 2);
     cmd_sub_ = nh.subscribe("cmd_vel", 10, &SimRobotNodelet::onCmdVel, this);
 
-    // The two fixed transforms, latched on /tf_static.
+    // The fixed transforms, latched on /tf_static.
     const ros::Time now = ros::Time::now();
-    static_tf_.sendTransform(
-        {transformMsg(world_T_odom_, now, world_frame_, odom_frame_),
-         transformMsg(base_T_camera_, now, base_frame_, camera_frame_)});
+    std::vector<geometry_msgs::TransformStamped> fixed{transformMsg(base_T_camera_, now, base_frame_, camera_frame_)};
+    if (publish_world_to_odom_) fixed.push_back(transformMsg(world_T_odom_, now, world_frame_, odom_frame_));
+    static_tf_.sendTransform(fixed);
 
     const ros::WallTime start = ros::WallTime::now();
     last_step_ = start;
@@ -170,6 +175,9 @@ class SimRobotNodelet : public nodelet::Nodelet {
     pnh.param("odom_offset_y", oy, oy);
     pnh.param("odom_offset_yaw", oyaw, oyaw);
     world_T_odom_ = planarPose(ox, oy, oyaw);
+    // false: the robot does not know where its odom frame lies in the world, and
+    // roam/AprilTagAligner has to find out (the offset still places the odom frame).
+    pnh.param("publish_world_to_odom", publish_world_to_odom_, publish_world_to_odom_);
 
     double cam_x = 0.2, cam_z = 0.5, cam_pitch = 0.1;
     pnh.param("camera_x", cam_x, cam_x);
@@ -225,14 +233,7 @@ class SimRobotNodelet : public nodelet::Nodelet {
       pnh.param("tag_yaw", yaw, yaw);
       pnh.param("tag_class", tag_class, tag_class);
       if (tag_class < 1 || tag_class > 65535) badParam("tag_class", "class ids are 1..65535");
-      // The printed face looks along yaw (normal (cos yaw, sin yaw, 0)), upright: tag z
-      // points into the tag, y down, x to a viewer's right.
-      const Eigen::Vector3d z_axis(-std::cos(yaw), -std::sin(yaw), 0.0), y_axis(0.0, 0.0, -1.0);
-      Eigen::Isometry3d world_T_tag = Eigen::Isometry3d::Identity();
-      world_T_tag.linear().col(0) = y_axis.cross(z_axis);
-      world_T_tag.linear().col(1) = y_axis;
-      world_T_tag.linear().col(2) = z_axis;
-      world_T_tag.translation() = Eigen::Vector3d(x, y, z);
+      const Eigen::Isometry3d world_T_tag = alignment::uprightTagPose(x, y, z, yaw);
       try {
         tags_.emplace_back(tag_id, size, world_T_tag, static_cast<uint16_t>(tag_class));
       } catch (const std::invalid_argument& e) {
@@ -317,7 +318,7 @@ class SimRobotNodelet : public nodelet::Nodelet {
 
   void onCamera(const ros::WallTimerEvent&) {
     if (depth_pub_.getNumSubscribers() + labels_pub_.getNumSubscribers() + rgb_pub_.getNumSubscribers() +
-            info_pub_.getNumSubscribers() ==
+            info_pub_.getNumSubscribers() + rgb_info_pub_.getNumSubscribers() ==
         0)
       return;
     bool expected = false;
@@ -359,7 +360,9 @@ class SimRobotNodelet : public nodelet::Nodelet {
     depth_pub_.publish(depth);
     labels_pub_.publish(labels);
     rgb_pub_.publish(rgb);
-    info_pub_.publish(cameraInfo(header));
+    const sensor_msgs::CameraInfoPtr info = cameraInfo(header);
+    info_pub_.publish(info);
+    rgb_info_pub_.publish(info);
     rendering_ = false;
   }
 
@@ -380,6 +383,7 @@ class SimRobotNodelet : public nodelet::Nodelet {
   std::string robot_id_, world_frame_, odom_frame_, base_frame_, camera_frame_;
   double rate_ = 50.0, cmd_timeout_ = 0.5;
   Eigen::Isometry3d world_T_odom_ = Eigen::Isometry3d::Identity();
+  bool publish_world_to_odom_ = true;
   Eigen::Isometry3d base_T_camera_ = Eigen::Isometry3d::Identity();
   sim::CameraModel camera_;
   sim::RenderNoise noise_;
@@ -403,7 +407,7 @@ class SimRobotNodelet : public nodelet::Nodelet {
   ReasonThrottle log_throttle_;
 
   // ROS
-  ros::Publisher odom_pub_, truth_pub_, depth_pub_, labels_pub_, rgb_pub_, info_pub_;
+  ros::Publisher odom_pub_, truth_pub_, depth_pub_, labels_pub_, rgb_pub_, info_pub_, rgb_info_pub_;
   ros::Subscriber cmd_sub_;
   ros::WallTimer step_timer_, camera_timer_;
   tf2_ros::TransformBroadcaster tf_;
