@@ -95,6 +95,12 @@ std::vector<TagDetection> TagDetector::detect(const GreyImage& image, const Pinh
   if (!intrinsics.valid()) throw std::invalid_argument("camera intrinsics: focal lengths must be positive");
   if (!std::isfinite(tag_size) || tag_size <= 0) throw std::invalid_argument("tag size must be positive");
 
+  // A tag spans total_width cells of at least a pixel each in the image the quads are
+  // searched in; a smaller image holds none, and libapriltag 3.3 crashes on images
+  // under 3 pixels across or high after decimation.
+  const double min_size = impl_->family->total_width * options_.quad_decimate;
+  if (image.width < min_size || image.height < min_size) return {};
+
   // libapriltag only reads the buffer; its image type has no const.
   image_u8_t wrapped{image.width, image.height, image.width, const_cast<uint8_t*>(image.pixels.data())};
   zarray_t* found = apriltag_detector_detect(impl_->detector, &wrapped);

@@ -36,15 +36,19 @@ namespace roam {
 
 namespace {
 
-std::string describe(const Eigen::Isometry3d& t) {
+/// "(x, y, z) m, yaw a rad", the yaw of `heading` (a column of t's rotation).
+std::string describe(const Eigen::Isometry3d& t, const Eigen::Vector3d& heading) {
   const Eigen::Vector3d p = t.translation();
-  const Eigen::Vector3d x = t.linear().col(0);
   std::ostringstream s;
   s.precision(3);
-  s << std::fixed << "(" << p.x() << ", " << p.y() << ", " << p.z() << ") m, yaw " << std::atan2(x.y(), x.x())
+  s << std::fixed << "(" << p.x() << ", " << p.y() << ", " << p.z() << ") m, yaw " << std::atan2(heading.y(), heading.x())
     << " rad";
   return s.str();
 }
+
+std::string describeFrame(const Eigen::Isometry3d& t) { return describe(t, t.linear().col(0)); }
+/// A tag's printed face looks along its -z.
+std::string describeTag(const Eigen::Isometry3d& t) { return describe(t, -t.linear().col(2)); }
 
 }  // namespace
 
@@ -70,9 +74,9 @@ class AprilTagAlignerNodelet : public nodelet::Nodelet {
     info_sub_ = nh.subscribe("camera/rgb/camera_info", 1, &AprilTagAlignerNodelet::onCameraInfo, this);
     tf_timer_ = nh.createTimer(ros::Duration(1.0 / params_.publish_rate), &AprilTagAlignerNodelet::onTfTimer, this);
     startCollecting();
-    NODELET_INFO("aligning '%s' to %s: %s id %d (%.3f m) at %s in %s, %d consistent sightings within %.3f m / %.2f deg",
+    NODELET_INFO("aligning '%s' to %s: %s id %d (%.3f m) at %s (its face's yaw) in %s, %d consistent sightings within %.3f m / %.2f deg",
                  params_.odom_frame.c_str(), params_.world_frame.c_str(), params_.aligner.detector.family.c_str(),
-                 params_.aligner.tag_id, params_.aligner.tag_size, describe(params_.aligner.world_T_tag).c_str(),
+                 params_.aligner.tag_id, params_.aligner.tag_size, describeTag(params_.aligner.world_T_tag).c_str(),
                  params_.world_frame.c_str(), params_.aligner.averaging.num_samples,
                  params_.aligner.averaging.max_position_deviation,
                  params_.aligner.averaging.max_angle_deviation * 180.0 / M_PI);
@@ -177,7 +181,7 @@ class AprilTagAlignerNodelet : public nodelet::Nodelet {
         publishTf();
         NODELET_INFO("aligned in %.2f s: %s -> %s %s (%zu sightings within %.3f m / %.2f deg)",
                      (ros::WallTime::now() - collect_start_).toSec(), params_.world_frame.c_str(),
-                     params_.odom_frame.c_str(), describe(*aligner_->worldTOdom()).c_str(), step.samples,
+                     params_.odom_frame.c_str(), describeFrame(*aligner_->worldTOdom()).c_str(), step.samples,
                      step.spread.position, step.spread.angle * 180.0 / M_PI);
         break;
       case alignment::AlignmentStep::kNoTag:
