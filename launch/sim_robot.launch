@@ -18,6 +18,15 @@
   <arg name="odom_offset_x" default="0.0" doc="world -> robot_id/odom transform (to test frame alignment)"/>
   <arg name="odom_offset_y" default="0.0"/>
   <arg name="odom_offset_yaw" default="0.0"/>
+  <arg name="tag_id" default="-1" doc="tag36h11 AprilTag in the world; -1: none"/>
+  <arg name="tag_size" default="0.3" doc="[m] outer edge of its black border"/>
+  <arg name="tag_x" default="0.0" doc="[m] centre of the tag"/>
+  <arg name="tag_y" default="0.0"/>
+  <arg name="tag_z" default="0.5"/>
+  <arg name="tag_yaw" default="0.0" doc="[rad] direction its printed face looks in"/>
+  <arg name="align" default="false"
+       doc="true: the robot does not publish world -> robot_id/odom; roam/AprilTagAligner finds it from the tag"/>
+  <arg name="num_detections" default="10" doc="sightings the aligner averages (align:=true)"/>
   <arg name="camera_width" default="160" doc="[pixels]"/>
   <arg name="camera_height" default="120" doc="[pixels]"/>
   <arg name="camera_rate" default="10" doc="[Hz] camera frames"/>
@@ -45,6 +54,26 @@
       <param name="camera_width" value="$(arg camera_width)"/>
       <param name="camera_height" value="$(arg camera_height)"/>
       <param name="camera_rate" value="$(arg camera_rate)"/>
+      <param name="tag_id" value="$(arg tag_id)"/>
+      <param name="tag_size" value="$(arg tag_size)"/>
+      <param name="tag_x" value="$(arg tag_x)"/>
+      <param name="tag_y" value="$(arg tag_y)"/>
+      <param name="tag_z" value="$(arg tag_z)"/>
+      <param name="tag_yaw" value="$(arg tag_yaw)"/>
+      <param name="publish_world_to_odom" value="$(eval not arg('align'))"/>
     </node>
   </group>
+  <!-- The simulated tag is the world's: the aligner knows its true pose, as a team
+       knows where it hung its tag. -->
+  <include if="$(arg align)" file="$(find roam)/launch/april_tag_aligner.launch">
+    <arg name="robot_id" value="$(arg robot_id)"/>
+    <arg name="manager" value="sim_manager"/>
+    <arg name="tag_id" value="$(arg tag_id)"/>
+    <arg name="tag_size" value="$(arg tag_size)"/>
+    <arg name="tag_x" value="$(arg tag_x)"/>
+    <arg name="tag_y" value="$(arg tag_y)"/>
+    <arg name="tag_z" value="$(arg tag_z)"/>
+    <arg name="tag_yaw" value="$(arg tag_yaw)"/>
+    <arg name="num_detections" value="$(arg num_detections)"/>
+  </include>
 </launch>

@@ -24,6 +24,12 @@ if(CATKIN_ENABLE_TESTING)
   target_include_directories(roam_sim_robot_test PRIVATE ${catkin_INCLUDE_DIRS})
   target_link_libraries(roam_sim_robot_test ${catkin_LIBRARIES})
   add_dependencies(roam_sim_robot_test roam_sim_nodelets)
+  # launch/sim_robot.launch align:=true (roam/SimRobot + roam/AprilTagAligner): three
+  # robots with wrong odom offsets, two of them facing the tag.
+  add_rostest_gtest(roam_april_tag_aligner_test april_tag_aligner.test april_tag_aligner_test.cpp)
+  target_include_directories(roam_april_tag_aligner_test PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(roam_april_tag_aligner_test ${catkin_LIBRARIES})
+  add_dependencies(roam_april_tag_aligner_test roam_sim_nodelets roam_alignment_nodelets)
   # launch/sim_robot.launch + launch/explore.launch: one robot explores a small office.
   add_rostest_gtest(roam_explore_test explore.test explore_test.cpp)
   target_include_directories(roam_explore_test PRIVATE ${catkin_INCLUDE_DIRS})
