@@ -30,6 +30,12 @@ if(CATKIN_ENABLE_TESTING)
   target_include_directories(roam_april_tag_aligner_test PRIVATE ${catkin_INCLUDE_DIRS})
   target_link_libraries(roam_april_tag_aligner_test ${catkin_LIBRARIES})
   add_dependencies(roam_april_tag_aligner_test roam_sim_nodelets roam_alignment_nodelets)
+  # launch/april_tag_aligner.launch alone, fed bad and good images (rendered by roam_sim).
+  add_rostest_gtest(roam_april_tag_aligner_inputs_test april_tag_aligner_inputs.test april_tag_aligner_inputs_test.cpp)
+  target_include_directories(roam_april_tag_aligner_inputs_test PRIVATE ${catkin_INCLUDE_DIRS}
+                             ${ROAM_REPOSITORY_DIR}/roam_alignment/test ${ROAM_REPOSITORY_DIR}/roam_sim/test)
+  target_link_libraries(roam_april_tag_aligner_inputs_test roam_alignment roam_sim_camera ${catkin_LIBRARIES})
+  add_dependencies(roam_april_tag_aligner_inputs_test roam_alignment_nodelets)
   # launch/sim_robot.launch + launch/explore.launch: one robot explores a small office.
   add_rostest_gtest(roam_explore_test explore.test explore_test.cpp)
   target_include_directories(roam_explore_test PRIVATE ${catkin_INCLUDE_DIRS})
