@@ -16,6 +16,7 @@ void TagAlignerOptions::validate() const {
   if (!world_T_tag.matrix().allFinite()) throw std::invalid_argument("world_T_tag must be finite");
 }
 
+// The options are validated before any member is built from them.
 TagAligner::TagAligner(const TagAlignerOptions& options)
     : options_((options.validate(), options)), detector_(options.detector), averager_(options.averaging) {}
 
