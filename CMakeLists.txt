@@ -51,6 +51,7 @@ endif()
 add_subdirectory(semantic_octomap)
 add_subdirectory(ssmi_planner)
 add_subdirectory(roam_consensus)
+add_subdirectory(roam_peer_sync)
 add_subdirectory(roam_sim)
 
 # Integration tests (rostest, recorded bags) and the bag generator.
