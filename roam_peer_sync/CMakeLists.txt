@@ -18,7 +18,18 @@ add_library(roam_peer_sync
 target_include_directories(roam_peer_sync PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include ${xmlrpcpp_INCLUDE_DIRS})
 target_link_libraries(roam_peer_sync PUBLIC ${xmlrpcpp_LIBRARIES})
 
-install(TARGETS roam_peer_sync
+add_executable(roam_peer_sync_node
+  src/ros/peer_sync_node.cpp
+  src/ros/peer_sync_params.cpp
+  src/ros/peer_worker.cpp
+  src/ros/peer_status_diagnostics.cpp
+)
+set_target_properties(roam_peer_sync_node PROPERTIES OUTPUT_NAME roam_peer_sync
+  RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
+target_include_directories(roam_peer_sync_node PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(roam_peer_sync_node roam_peer_sync roam_semantic_octomap_ros ${catkin_LIBRARIES})
+
+install(TARGETS roam_peer_sync roam_peer_sync_node
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

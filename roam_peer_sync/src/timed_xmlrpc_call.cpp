@@ -34,7 +34,7 @@ XmlRpc::XmlRpcValue TimedXmlRpcCall::operator()(const std::string& method, const
   }
   if (!answer.valid()) {
     client_.close();
-    throw MasterApiError(where + ": connection lost or unreadable answer");
+    throw MasterApiError(where + ": connection refused or lost, or an unreadable answer");
   }
   if (client_.isFault()) throw MasterApiError(where + ": XML-RPC fault " + answer.toXml());
   return answer;
