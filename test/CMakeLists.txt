@@ -42,4 +42,15 @@ if(CATKIN_ENABLE_TESTING)
                         ${catkin_LIBRARIES})
   add_dependencies(roam_ground_truth_metrics_test roam_sim_nodelets roam_semantic_octomap_nodelets
                    ${roam_EXPORTED_TARGETS})
+  # roam_peer_sync between rostest's master (robot1) and a roscore the test starts
+  # (robot2), with the publisher below on robot2's master.
+  add_executable(peer_sync_test_talker peer_sync_test_talker.cpp)
+  target_include_directories(peer_sync_test_talker PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(peer_sync_test_talker ${catkin_LIBRARIES})
+  add_rostest_gtest(roam_peer_sync_test peer_sync.test peer_sync_test.cpp)
+  target_include_directories(roam_peer_sync_test PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(roam_peer_sync_test roam_peer_sync ${catkin_LIBRARIES})
+  target_compile_definitions(roam_peer_sync_test PRIVATE ROAM_PEER_SYNC_EXECUTABLE="$<TARGET_FILE:roam_peer_sync_node>"
+                             ROAM_PEER_SYNC_TALKER="$<TARGET_FILE:peer_sync_test_talker>")
+  add_dependencies(roam_peer_sync_test roam_peer_sync_node peer_sync_test_talker)
 endif()
