@@ -53,24 +53,18 @@ PeerPoll PeerMirror::poll(Clock::time_point now) {
 
 void PeerMirror::apply(const RegistrationDiff& diff, PeerPoll& poll) {
   // A failed local call leaves mirrored_ as it is, so the next poll's diff retries it.
-  for (const Registration& r : diff.removed) {
+  auto attempt = [&poll](const auto& call, size_t& done) {
     try {
-      local_master_->unregisterPublisher(r);
-      mirrored_.erase(r);
-      ++poll.unregistered;
+      call();
+      ++done;
     } catch (const MasterApiError& e) {
       poll.failures.push_back(e.what());
     }
-  }
-  for (const Registration& r : diff.added) {
-    try {
-      local_master_->registerPublisher(r);
-      mirrored_.insert(r);
-      ++poll.registered;
-    } catch (const MasterApiError& e) {
-      poll.failures.push_back(e.what());
-    }
-  }
+  };
+  for (const Registration& r : diff.removed)
+    attempt([&] { local_master_->unregisterPublisher(r); mirrored_.erase(r); }, poll.unregistered);
+  for (const Registration& r : diff.added)
+    attempt([&] { local_master_->registerPublisher(r); mirrored_.insert(r); }, poll.registered);
 }
 
 PeerPoll PeerMirror::clear() {
