@@ -62,8 +62,10 @@ int main(int argc, char** argv) {
   XmlRpc::XmlRpcErrorHandler::setErrorHandler(new DebugXmlRpcErrors);
 
   std::vector<std::unique_ptr<PeerWorker>> workers = startWorkers(options);
-  ROS_INFO("peer sync for %s: %zu peers, topics %s..., poll %.2f s, link timeout %.2f s", options.robot_id.c_str(),
-           workers.size(), options.topics.front().c_str(), options.poll_period, options.link_timeout);
+  std::string patterns;
+  for (const std::string& t : options.topics) patterns += (patterns.empty() ? "" : " ") + t;
+  ROS_INFO("peer sync for %s: %zu peers, topics %s, poll %.2f s, link timeout %.2f s", options.robot_id.c_str(),
+           workers.size(), patterns.c_str(), options.poll_period, options.link_timeout);
 
   ros::Publisher status_pub = nh.advertise<diagnostic_msgs::DiagnosticArray>("peer_sync/status", 1);
   ros::WallTimer status_timer = nh.createWallTimer(ros::WallDuration(options.status_period), [&](const ros::WallTimerEvent&) {
