@@ -52,6 +52,7 @@ add_subdirectory(semantic_octomap)
 add_subdirectory(ssmi_planner)
 add_subdirectory(roam_consensus)
 add_subdirectory(roam_alignment)
+add_subdirectory(roam_peer_sync)
 add_subdirectory(roam_sim)
 
 # Integration tests (rostest, recorded bags) and the bag generator.
