@@ -24,6 +24,18 @@ if(CATKIN_ENABLE_TESTING)
   target_include_directories(roam_sim_robot_test PRIVATE ${catkin_INCLUDE_DIRS})
   target_link_libraries(roam_sim_robot_test ${catkin_LIBRARIES})
   add_dependencies(roam_sim_robot_test roam_sim_nodelets)
+  # launch/sim_robot.launch align:=true (roam/SimRobot + roam/AprilTagAligner): three
+  # robots with wrong odom offsets, two of them facing the tag.
+  add_rostest_gtest(roam_april_tag_aligner_test april_tag_aligner.test april_tag_aligner_test.cpp)
+  target_include_directories(roam_april_tag_aligner_test PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(roam_april_tag_aligner_test ${catkin_LIBRARIES})
+  add_dependencies(roam_april_tag_aligner_test roam_sim_nodelets roam_alignment_nodelets)
+  # launch/april_tag_aligner.launch alone, fed bad and good images (rendered by roam_sim).
+  add_rostest_gtest(roam_april_tag_aligner_inputs_test april_tag_aligner_inputs.test april_tag_aligner_inputs_test.cpp)
+  target_include_directories(roam_april_tag_aligner_inputs_test PRIVATE ${catkin_INCLUDE_DIRS}
+                             ${ROAM_REPOSITORY_DIR}/roam_alignment/test ${ROAM_REPOSITORY_DIR}/roam_sim/test)
+  target_link_libraries(roam_april_tag_aligner_inputs_test roam_alignment roam_sim_camera ${catkin_LIBRARIES})
+  add_dependencies(roam_april_tag_aligner_inputs_test roam_alignment_nodelets)
   # launch/sim_robot.launch + launch/explore.launch: one robot explores a small office.
   add_rostest_gtest(roam_explore_test explore.test explore_test.cpp)
   target_include_directories(roam_explore_test PRIVATE ${catkin_INCLUDE_DIRS})
@@ -53,4 +65,15 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(roam_team_test ${catkin_LIBRARIES} roam_semantic_octomap_ros roam_sim_ros roam_sim_metrics)
   add_dependencies(roam_team_test roam_sim_nodelets roam_semantic_octomap_nodelets roam_ssmi_planner_nodelets
                    roam_consensus_nodelets)
+  # roam_peer_sync between rostest's master (robot1) and a roscore the test starts
+  # (robot2), with the publisher below on robot2's master.
+  add_executable(peer_sync_test_talker peer_sync_test_talker.cpp)
+  target_include_directories(peer_sync_test_talker PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(peer_sync_test_talker ${catkin_LIBRARIES})
+  add_rostest_gtest(roam_peer_sync_test peer_sync.test peer_sync_test.cpp)
+  target_include_directories(roam_peer_sync_test PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(roam_peer_sync_test roam_peer_sync ${catkin_LIBRARIES})
+  target_compile_definitions(roam_peer_sync_test PRIVATE ROAM_PEER_SYNC_EXECUTABLE="$<TARGET_FILE:roam_peer_sync_node>"
+                             ROAM_PEER_SYNC_TALKER="$<TARGET_FILE:peer_sync_test_talker>")
+  add_dependencies(roam_peer_sync_test roam_peer_sync_node peer_sync_test_talker)
 endif()
