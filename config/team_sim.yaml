@@ -28,7 +28,8 @@ plan_iteration_period: 0.2      # [s] between iterations; every iteration's plan
 ready_fraction: 0.4             # thresh_p
 silence_timeout: 5.0            # [s] a robot not heard of for longer is not ready, not counted
 plan_timeout: 30.0              # [s] a plan still executing after this counts as finished
-row_seen_radius: 1.0            # [m] no unknown ground this close to the row's last viewpoint: ready while driving
+row_view_range: 4.0             # [m] how far the own row's views count (RowProgress)
+row_done_fraction: 0.2          # ready for the next round while driving once < 20 % of the ground the row would see is unknown
 
 # The network edge
 max_map_bytes: 8388608          # larger map messages are dropped (8 MiB)

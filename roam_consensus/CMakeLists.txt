@@ -19,6 +19,7 @@ add_library(roam_consensus
   src/ledger.cpp
   src/planning_mode.cpp
   src/message_gate.cpp
+  src/row_progress.cpp
 )
 target_include_directories(roam_consensus PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(roam_consensus PUBLIC roam_viewpoint_optimizer)
@@ -35,6 +36,7 @@ if(CATKIN_ENABLE_TESTING)
     test_team_plan
     test_ledger
     test_network_edge
+    test_row_progress
   )
   foreach(t ${roam_consensus_tests})
     catkin_add_gtest(${t} test/${t}.cpp)

@@ -55,12 +55,14 @@ class Team : public ::testing::Test {
     spinner_.start();
   }
 
-  double phi(const std::string& id) {
+  /// A value of the robot's newest consensus_stats, -1 before the first.
+  double stat(const std::string& id, const std::string& key) {
     TeamRobot& r = robots_[id];
     std::lock_guard<std::mutex> lock(r.mutex);
-    const auto it = r.stats.find("phi_map");
+    const auto it = r.stats.find(key);
     return it == r.stats.end() ? -1.0 : std::stod(it->second);
   }
+  double phi(const std::string& id) { return stat(id, "phi_map"); }
 
   double teamCoverage(const std::string& id, const roam::sim::VoxelWorld& world) {
     roam::SemanticOctomapConstPtr msg;
@@ -144,8 +146,8 @@ TEST_F(Team, CoversMoreThanOneRobotAndAgreesMoreAtTheEnd) {
   ASSERT_GE(solo, 0.0);
   for (const std::string& id : kTeam) {
     EXPECT_GT(coverage[id], solo) << id << "'s team map against the lone robot's map after " << coverage_time << " s";
-    std::printf("%s: phi %.3g around half-way, %.3g at the end\n", id.c_str(), phi_mid[id] / mid_samples,
-                phi_end[id] / end_samples);
+    std::printf("%s: phi %.3g around half-way, %.3g at the end; %.0f B/s sent\n", id.c_str(),
+                phi_mid[id] / mid_samples, phi_end[id] / end_samples, stat(id, "bytes_sent_per_s"));
     EXPECT_LT(phi_end[id] / end_samples, phi_mid[id] / mid_samples) << id << ": phi at the end against half-way";
     EXPECT_GT(phi_mid[id], 0.0) << id;
   }

@@ -46,7 +46,6 @@
 #include "semantic_octomap/ros/mapping_params.h"
 #include "semantic_octomap/ros/reason_throttle.h"
 #include "semantic_octomap/ros/semantic_map_source.h"
-#include "ssmi_planner/frontiers.h"
 #include "ssmi_planner/robot_trail.h"
 #include "ssmi_planner/ros/planner_conversions.h"
 #include "ssmi_planner/ros/planner_params.h"
@@ -105,6 +104,7 @@ class ConsensusNodelet : public nodelet::Nodelet {
     viewpoints.information.band = projection_;
     optimizer_ = std::make_unique<ViewpointOptimizer>(viewpoints);
     trail_ = std::make_unique<RobotTrail>(exploration_.footprint_radius);
+    row_progress_ = std::make_unique<RowProgress>(pattern_, options_.row);
     team_poses_.resize(team_size);
     phi_.assign(team_size, std::nullopt);
 
@@ -332,9 +332,9 @@ class ConsensusNodelet : public nodelet::Nodelet {
                    static_cast<unsigned long long>(ledger_->round()), options_.plan_timeout);
       plan_finished_ = true;
     }
-    if (!plan_finished_ && row_end_ && rowSeen()) {
-      NODELET_INFO("round %llu: the end of the own row has been seen: ready for the next round while driving",
-                   static_cast<unsigned long long>(ledger_->round()));
+    if (!plan_finished_ && row_tracked_ && rowDone()) {
+      NODELET_INFO("round %llu: most of what the own row would see has been seen: ready for the next round while "
+                   "driving", static_cast<unsigned long long>(ledger_->round()));
       plan_finished_ = true;
     }
     // CHECKREADY (line 2) needs the robot's pose and sensor to plan from.
@@ -342,11 +342,10 @@ class ConsensusNodelet : public nodelet::Nodelet {
     if (const uint64_t round = ledger_->update(ready, now)) startRound(round);
   }
 
-  /// Whether the team map shows no unknown ground within ~row_seen_radius of the own
-  /// row's last viewpoint (as roam/SsmiPlanner re-plans once its goal has been seen).
-  bool rowSeen() {
+  /// Whether the projected team map shows most of the ground the own row would see.
+  bool rowDone() {
     return team_map_->read([&](const SemanticOcTree& team) {
-      return !unknownNear(trail_->applyTo(projectToGrid(team, projection_)), *row_end_, options_.row_seen_radius);
+      return row_progress_->done(trail_->applyTo(projectToGrid(team, projection_)));
     });
   }
 
@@ -405,8 +404,12 @@ class ConsensusNodelet : public nodelet::Nodelet {
     }
     const nav_msgs::Path path = toPathMsg(poses, options_.world_frame, ros::Time::now());
     last_path_stamp_ = path.header.stamp;
-    row_end_.reset();
-    if (moves) row_end_ = poses.back().position();
+    row_tracked_ = moves;
+    if (moves) {
+      std::vector<Eigen::Isometry3d> cameras;
+      for (const Eigen::Isometry3d& base : planner_->ownTrajectory()) cameras.push_back(base * exploration_.exploration.base_T_sensor);
+      row_progress_->start(grid_, cameras);
+    }
     plan_sent_ = clock();
     plan_finished_ = false;
     path_pub_.publish(path);
@@ -496,7 +499,8 @@ class ConsensusNodelet : public nodelet::Nodelet {
   double plan_disagreement_ = 0.0;
   double integrate_ms_ = 0.0;  ///< the last integration and team map, under the mapper's read lock
   std::optional<ros::Time> last_path_stamp_;
-  std::optional<Eigen::Vector2d> row_end_;  ///< the last viewpoint of the row being driven
+  std::unique_ptr<RowProgress> row_progress_;
+  bool row_tracked_ = false;  ///< a row is being driven (not looking around)
   ReasonThrottle log_throttle_{5.0};
 
   // ROS

@@ -12,6 +12,7 @@
 #include "roam_consensus/map_consensus.h"
 #include "roam_consensus/map_sender.h"
 #include "roam_consensus/planning_mode.h"
+#include "roam_consensus/row_progress.h"
 #include "roam_consensus/team_plan_consensus.h"
 
 namespace roam {
@@ -34,9 +35,9 @@ struct ConsensusNodeOptions {
   double plan_publish_period = 1.0;    ///< [s] t_p^pub: ledger and pose
   double plan_iteration_period = 0.2;  ///< [s] between Alg. 7 iterations (each one's plan is broadcast)
   double plan_timeout = 30.0;          ///< [s] a plan still executing after this counts as finished
-  /// [m] a row whose last viewpoint has no unknown ground this close any more has done
-  /// its job: the robot is ready for the next round while it still drives.
-  double row_seen_radius = 1.0;
+  /// When the own row has done its job: the robot is ready for the next round while
+  /// it still drives (~row_view_range, ~row_done_fraction).
+  RowProgressOptions row;
   size_t max_map_bytes = 8u << 20;     ///< larger map messages are dropped
   size_t max_message_bytes = 64u << 10;  ///< larger plan, ledger and pose messages are dropped
   std::string peer_prefix = "/";       ///< peer j's topics are <peer_prefix><j>/roam/...
@@ -50,7 +51,7 @@ struct ConsensusNodeOptions {
 /// ~plan_consensus_step, ~plan_gradient_step, ~overlap_weight, ~overlap_distance,
 /// ~gamma, ~plan_iterations, ~plan_max_step, ~horizon, ~ready_fraction,
 /// ~silence_timeout, ~map_publish_period, ~map_integrate_period, ~plan_publish_period,
-/// ~plan_iteration_period, ~plan_timeout, ~row_seen_radius, ~max_map_bytes, ~max_message_bytes,
+/// ~plan_iteration_period, ~plan_timeout, ~row_view_range, ~row_done_fraction, ~max_map_bytes, ~max_message_bytes,
 /// ~peer_prefix, ~world_frame, ~base_frame, ~camera_frame. Throws
 /// std::invalid_argument naming the parameter. `ns_robot_id`: the default robot id.
 ConsensusNodeOptions consensusOptionsFromRos(const ros::NodeHandle& private_nh, const std::string& ns_robot_id);
