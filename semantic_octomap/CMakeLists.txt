@@ -73,6 +73,10 @@ add_library(roam_semantic_octomap_ros
 target_include_directories(roam_semantic_octomap_ros PUBLIC ${catkin_INCLUDE_DIRS})
 target_link_libraries(roam_semantic_octomap_ros PUBLIC roam_semantic_octomap ${catkin_LIBRARIES})
 add_dependencies(roam_semantic_octomap_ros ${roam_EXPORTED_TARGETS})
+if(CATKIN_ENABLE_TESTING)
+  catkin_add_gtest(test_cloud_conversion test/test_cloud_conversion.cpp)
+  target_link_libraries(test_cloud_conversion roam_semantic_octomap_ros GTest::gtest_main)
+endif()
 
 add_library(roam_semantic_octomap_nodelets
   src/ros/semantic_cloud_nodelet.cpp

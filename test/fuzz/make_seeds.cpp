@@ -1,41 +1,41 @@
 // Writes the seed corpora of the fuzz targets (test/fuzz/<target>/): small valid maps
-// as message payloads (full, compressed, delta) and as .ot files. Run by
-// `scripts/fuzz --make-seeds`; the seeds are committed.
+// as message payloads (full, compressed, delta) and as .ot files; robot 1's map
+// messages (full, then a delta), plan and ledger to robot 0 (fixtures.h); labelled
+// clouds with and without colour. Run by `scripts/fuzz --make-seeds`; the seeds are
+// committed.
+#include <algorithm>
 #include <fstream>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "fixtures.h"
+#include "roam_consensus/ledger.h"
+#include "roam_consensus/map_sender.h"
+#include "roam_consensus/ros/consensus_messages.h"
+#include "ros_bytes.h"
 #include "semantic_octomap/map_codec.h"
+#include "semantic_octomap/ros/cloud_conversion.h"
 #include "semantic_octomap/semantic_octree.h"
 
 namespace {
 
-std::unique_ptr<roam::SemanticOcTree> makeTree(int num_classes, int num_stored, double resolution, int hits) {
-  roam::SemanticOcTreeOptions options;
-  options.resolution = resolution;
-  options.num_stored_classes = num_stored;
-  std::vector<roam::SemanticClass> classes;
-  for (int i = 1; i <= num_classes; ++i) classes.push_back({static_cast<uint16_t>(i), "c" + std::to_string(i), {9, 9, 9}});
-  options.palette = roam::ClassPalette(classes);
-  auto tree = std::make_unique<roam::SemanticOcTree>(options);
-  for (int i = 0; i < hits; ++i) {
-    const double x = 0.3 * i, y = 0.1 * (i % 3), z = 0.2 * (i % 2);
-    tree->integrateHit(tree->coordToKey(x, y, z), static_cast<uint16_t>(1 + i % num_classes));
-    tree->integrateMiss(tree->coordToKey(x, y + 0.5, z));
-  }
-  return tree;
-}
+using roam::fuzz::makeTree;
 
 void write(const std::string& path, const std::vector<uint8_t>& bytes) {
   std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()), bytes.size());
 }
 
-}  // namespace
+/// team_messages' input: the tag byte, then the message.
+template <class M>
+std::vector<uint8_t> tagged(uint8_t tag, const M& msg) {
+  std::vector<uint8_t> bytes{tag};
+  const std::vector<uint8_t> body = roam::fuzz::toBytes(msg);
+  bytes.insert(bytes.end(), body.begin(), body.end());
+  return bytes;
+}
 
-int main(int argc, char** argv) {
-  if (argc != 2) return 2;
-  const std::string dir = argv[1];
+void writeMapSeeds(const std::string& dir) {
   const auto small = makeTree(3, 2, 0.2, 6), wide = makeTree(5, 5, 0.1, 20);
   write(dir + "/map_codec/raw.bin", roam::MapCodec::encode(*small, roam::MapEncodeOptions{false, 0, false}));
   write(dir + "/map_codec/zstd.bin", roam::MapCodec::encode(*wide, roam::MapEncodeOptions{true, 3, false}));
@@ -48,5 +48,55 @@ int main(int argc, char** argv) {
   small->write(small_file);
   std::ofstream wide_file(dir + "/ot_reader/wide.ot", std::ios::binary);
   wide->write(wide_file);
+}
+
+void writeTeamSeeds(const std::string& dir) {
+  const roam::ConsensusNodeOptions& node = roam::fuzz::teamNode();
+  const std::string& peer = node.robots[roam::fuzz::kPeer];
+  const auto map = roam::fuzz::peerMap(), later = makeTree(3, 2, 0.2, 12);
+  roam::MapSender sender(map->options(), node.sender);
+  const roam::MapMessage full = sender.encode(*map);  // version 1, as the fuzzer's robot 0 holds it
+  write(dir + "/map_delta/full.bin", roam::fuzz::toBytes(roam::mapToMsg(full, map->options(), peer)));
+  // The peer mapped on: version 2 is a delta of the leaves that changed; uncompressed
+  // too, whose leaves the fuzzer mutates directly.
+  write(dir + "/map_delta/delta.bin", roam::fuzz::toBytes(roam::mapToMsg(sender.encode(*later), map->options(), peer)));
+  roam::MapSenderOptions raw = node.sender;
+  raw.encode.compress = false;
+  roam::MapSender raw_sender(map->options(), raw);
+  raw_sender.encode(*map);
+  write(dir + "/map_delta/delta_raw.bin",
+        roam::fuzz::toBytes(roam::mapToMsg(raw_sender.encode(*later), map->options(), peer)));
+
+  roam::TeamPlan plan = roam::fuzz::initialPlan();
+  plan.pose(roam::fuzz::kPeer, 0).translation().x() += 0.5;  // the peer's first iteration moved a pose
+  roam::TeamPlanMessage plan_msg = roam::planToMsg(plan, peer, roam::fuzz::kRound, 1);
+  plan_msg.header.frame_id = node.world_frame;
+  write(dir + "/team_messages/plan.bin", tagged(roam::fuzz::kPlanTag, plan_msg));
+  roam::Ledger ledger(node.ledger, static_cast<int>(node.robots.size()), roam::fuzz::kPeer, 2, 0.0);
+  ledger.update(true, 0.5);  // the peer is ready for round 1
+  write(dir + "/team_messages/ledger.bin", tagged(roam::fuzz::kLedgerTag, roam::ledgerToMsg(ledger.publish(), peer)));
+}
+
+void writeCloudSeeds(const std::string& dir) {
+  roam::LabelledCloud cloud;
+  for (int i = 0; i < 8; ++i)
+    cloud.push_back({0.5f * i, 0.1f * i, 1.0f}, static_cast<uint16_t>(i % 3), {static_cast<uint8_t>(30 * i), 0, 255});
+  std_msgs::Header header;
+  header.frame_id = "camera";
+  sensor_msgs::PointCloud2 msg = roam::toPointCloud2(cloud, header);
+  write(dir + "/cloud_conversion/rgb.bin", roam::fuzz::toBytes(msg));
+  // x y z label: the same points without their colour field.
+  msg.fields.erase(std::find_if(msg.fields.begin(), msg.fields.end(), [](const auto& f) { return f.name == "rgb"; }));
+  write(dir + "/cloud_conversion/xyz_label.bin", roam::fuzz::toBytes(msg));
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc != 2) return 2;
+  const std::string dir = argv[1];
+  writeMapSeeds(dir);
+  writeTeamSeeds(dir);
+  writeCloudSeeds(dir);
   return 0;
 }

@@ -123,7 +123,8 @@ LabelledCloud fromPointCloud2(const sensor_msgs::PointCloud2& msg) {
     const PointField* f = findField(msg, "rgb");
     if (f->datatype != PointField::FLOAT32 && f->datatype != PointField::UINT32)
       throw std::invalid_argument("field 'rgb' must be float32 or uint32 (packed 0x00RRGGBB)");
-    if (f->offset + 4 > msg.point_step) throw std::invalid_argument("field 'rgb' lies beyond point_step");
+    // In 64 bits: an offset near 2^32 would wrap past the check in 32.
+    if (uint64_t{f->offset} + 4 > msg.point_step) throw std::invalid_argument("field 'rgb' lies beyond point_step");
     rgb = {f->offset, PointField::UINT32};
   }
 

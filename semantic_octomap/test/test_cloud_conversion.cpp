@@ -1,0 +1,50 @@
+// PointCloud2 <-> LabelledCloud (roam/SemanticMapping's input): what fromPointCloud2
+// reads back and which clouds it refuses.
+#include <gtest/gtest.h>
+
+#include <limits>
+#include <stdexcept>
+
+#include "semantic_octomap/ros/cloud_conversion.h"
+
+namespace roam {
+namespace {
+
+sensor_msgs::PointCloud2 sampleCloud() {
+  LabelledCloud cloud;
+  cloud.push_back({1.0f, 2.0f, 3.0f}, 2, {10, 20, 30});
+  cloud.push_back({-1.0f, 0.5f, 0.0f}, 7, {200, 0, 255});
+  return toPointCloud2(cloud, std_msgs::Header());
+}
+
+sensor_msgs::PointField& field(sensor_msgs::PointCloud2& msg, const std::string& name) {
+  for (sensor_msgs::PointField& f : msg.fields)
+    if (f.name == name) return f;
+  throw std::logic_error("no field " + name);
+}
+
+TEST(CloudConversion, ReadsBackPointsLabelsAndColours) {
+  const LabelledCloud back = fromPointCloud2(sampleCloud());
+  ASSERT_EQ(back.size(), 2u);
+  EXPECT_EQ(back.points[1].x(), -1.0f);
+  EXPECT_EQ(back.points[0].z(), 3.0f);
+  EXPECT_EQ(back.labels[1], 7);
+  ASSERT_EQ(back.colours.size(), 2u);
+  EXPECT_EQ(back.colours[1].r, 200);
+  EXPECT_EQ(back.colours[0].b, 30);
+}
+
+// Found by scripts/fuzz cloud_conversion: offset + 4 wrapped around in 32 bits, so an
+// rgb offset near 2^32 passed the point_step check and the colour was read 4 GB away.
+TEST(CloudConversion, RefusesFieldsBeyondThePointWhateverTheirOffset) {
+  for (const char* name : {"x", "label", "rgb"}) {
+    for (const uint32_t offset : {19u, 20u, std::numeric_limits<uint32_t>::max() - 1}) {
+      sensor_msgs::PointCloud2 msg = sampleCloud();
+      field(msg, name).offset = offset;
+      EXPECT_THROW(fromPointCloud2(msg), std::invalid_argument) << name << " at " << offset;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace roam

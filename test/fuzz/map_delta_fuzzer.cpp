@@ -1,0 +1,60 @@
+// libFuzzer target: a peer's map message as roam/Consensus takes it in (onPeerMap,
+// then onMapIntegrate), from the bytes of a serialized roam/SemanticOctomap: the
+// message gate, checkMapMsg, NeighbourMapBuffer::receive onto the peer's copy (a delta
+// of version 2 applies to the version 1 the robot holds) and one MapConsensus
+// integration with the team map. A message the gate admits is either refused with
+// std::runtime_error or integrated, without a crash, a sanitizer report or another
+// exception. Built and run by scripts/fuzz.
+#include <roam/SemanticOctomap.h>
+
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <stdexcept>
+
+#include "fixtures.h"
+#include "roam_consensus/map_consensus.h"
+#include "roam_consensus/neighbour_map_buffer.h"
+#include "roam_consensus/ros/consensus_messages.h"
+#include "ros_bytes.h"
+
+namespace {
+
+const roam::SemanticOcTree& own() {
+  static const auto tree = roam::fuzz::ownMap();
+  return *tree;
+}
+
+/// Version 1 of the peer's map, as its MapSender sent it.
+const roam::MapMessage& peerVersion1() {
+  static const roam::MapMessage m =
+      roam::MapSender(own().options(), roam::fuzz::teamNode().sender).encode(*roam::fuzz::peerMap());
+  return m;
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  roam::SemanticOctomap msg;
+  if (!roam::fuzz::fromBytes(data, size, msg)) return 0;
+  const roam::ConsensusNodeOptions& node = roam::fuzz::teamNode();
+  const std::optional<int> sender = roam::fuzz::admitFromPeer(msg, node.max_map_bytes);
+  if (!sender) return 0;
+  const roam::SemanticOcTreeOptions& options = own().options();
+  roam::MapDecodeLimits limits;
+  limits.max_body_bytes = 1u << 20;  // keeps every run fast (map_codec fuzzes the limit)
+  roam::NeighbourMapBuffer received(options, limits);
+  const roam::MapMessage& base = peerVersion1();
+  received.receive(*sender, base.version, base.payload.data(), base.payload.size());
+  try {
+    roam::checkMapMsg(msg, options);
+    received.receive(*sender, msg.map_version, msg.data.data(), msg.data.size());
+  } catch (const std::runtime_error&) {
+    return 0;
+  }
+  roam::MapConsensus consensus(node.map, options, roam::fuzz::teamGraph(), node.self);
+  consensus.integrate(own(), received.takeFresh());
+  roam::SemanticOcTree team(options);
+  consensus.teamMap(own(), team);
+  return 0;
+}
