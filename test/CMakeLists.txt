@@ -68,6 +68,7 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(roam_team_test ${catkin_LIBRARIES} roam_semantic_octomap_ros roam_sim_ros roam_sim_metrics)
   add_dependencies(roam_team_test roam_sim_nodelets roam_semantic_octomap_nodelets roam_ssmi_planner_nodelets
                    roam_consensus_nodelets)
+  add_dependencies(tests roam_team_test)
   # roam_peer_sync between rostest's master (robot1) and a roscore the test starts
   # (robot2), with the publisher below on robot2's master.
   add_executable(peer_sync_test_talker peer_sync_test_talker.cpp)
