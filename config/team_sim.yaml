@@ -1,7 +1,8 @@
 # roam/Consensus of a simulated team (launch/team_sim.launch loads this file into every
-# robot's consensus node: /<robot_id>/consensus/...; the launch's robots and topology
-# args override the first two). Defaults in code are Table 6.1's; every value is listed.
-robots: [robot1, robot2, robot3]  # the team in team order (ids = namespaces)
+# robot's consensus node: /<robot_id>/consensus/...; the launch's topology and mode args
+# override the first two). Defaults in code are Table 6.1's; every value is listed. The
+# team itself, ~robots (ids = namespaces, in team order), comes from the launch's robots
+# arg, or on real robots from the team file (~team, launch/robot.launch).
 topology: full                  # "full", "hierarchical" (groups of 3 under a leader) or "ring" (Fig. 6.8)
 mode: collaborative             # "collaborative" (Alg. 7), "egocentric" (eps_p = gamma_q = 0), "frontier" (k_p = 0)
 

@@ -20,13 +20,15 @@
   <arg name="max_position_deviation" default="0.05" doc="[m] of a sighting's world -> odom from the mean"/>
   <arg name="max_angle_deviation" default="0.035" doc="[rad]"/>
   <arg name="camera" default="camera/rgb" doc="namespace of the RGB camera's image and camera_info"/>
+  <arg name="image_topic" default="$(arg camera)/image" doc="the RGB image (a driver's e.g. camera/color/image_raw)"/>
+  <arg name="camera_info_topic" default="$(arg camera)/camera_info" doc="its camera_info"/>
 
   <group ns="$(arg robot_id)">
     <node if="$(eval manager == '')" pkg="nodelet" type="nodelet" name="aligner_manager" args="manager" output="screen"/>
     <node pkg="nodelet" type="nodelet" name="april_tag_aligner" output="screen"
           args="$(eval 'load roam/AprilTagAligner ' + (manager if manager != '' else 'aligner_manager'))">
-      <remap from="camera/rgb/image" to="$(arg camera)/image"/>
-      <remap from="camera/rgb/camera_info" to="$(arg camera)/camera_info"/>
+      <remap from="camera/rgb/image" to="$(arg image_topic)"/>
+      <remap from="camera/rgb/camera_info" to="$(arg camera_info_topic)"/>
       <param name="robot_id" value="$(arg robot_id)"/>
       <param name="tag_family" value="$(arg tag_family)"/>
       <param name="tag_id" value="$(arg tag_id)"/>

@@ -13,6 +13,7 @@
        Example: roslaunch roam explore.launch robot_id:=robot1 objective:=ssmi optimize_viewpoints:=true -->
   <arg name="robot_id" default="robot1" doc="robot namespace; frames robot_id/odom, robot_id/base_link, robot_id/camera"/>
   <arg name="classes" default="$(find roam)/config/classes_office.yaml" doc="class palette YAML"/>
+  <arg name="mapping" default="true" doc="include launch/mapping.launch (false: the caller does, with its camera's topics)"/>
   <arg name="world_frame" default="world" doc="map frame"/>
   <arg name="objective" default="ssmi" doc="the planner's: 'ssmi', 'fsmi' or 'frontier'"/>
   <arg name="optimize_viewpoints" default="false" doc="refine the planner's path by gradient ascent on SE(3) (roam/ViewpointOptimizer)"/>
@@ -25,10 +26,12 @@
   <arg name="exploration_config" default="$(find roam)/config/exploration.yaml" doc="planner and follower parameters"/>
   <arg name="team_config" default="" doc="roam/Consensus parameters (config/team_sim.yaml); empty: one robot alone"/>
   <arg name="team_robots" default="[robot1, robot2, robot3]" doc="with team_config: YAML list of the team's robot ids"/>
+  <arg name="team_file" default="" doc="with team_config: a team file (config/team_two_masters.yaml) naming the robots instead of team_robots"/>
+  <arg name="wait_for_alignment" default="false" doc="with team_config: exchange nothing until robot_id/aligned (roam/AprilTagAligner)"/>
   <arg name="team_topology" default="full" doc="with team_config: 'full', 'hierarchical' or 'ring'"/>
   <arg name="team_mode" default="collaborative" doc="with team_config: 'collaborative', 'egocentric' or 'frontier'"/>
 
-  <include file="$(find roam)/launch/mapping.launch">
+  <include if="$(arg mapping)" file="$(find roam)/launch/mapping.launch">
     <arg name="robot_id" value="$(arg robot_id)"/>
     <arg name="classes" value="$(arg classes)"/>
     <arg name="world_frame" value="$(arg world_frame)"/>
@@ -39,13 +42,15 @@
     <node if="$(eval team_config != '')" pkg="nodelet" type="nodelet" name="consensus"
           args="load roam/Consensus mapping_manager" output="screen">
       <rosparam file="$(arg team_config)" command="load"/>
-      <rosparam param="robots" subst_value="true">$(arg team_robots)</rosparam>
+      <rosparam if="$(eval team_file == '')" param="robots" subst_value="true">$(arg team_robots)</rosparam>
+      <rosparam if="$(eval team_file != '')" file="$(arg team_file)" command="load"/>
       <param name="topology" value="$(arg team_topology)"/>
       <param name="mode" value="$(arg team_mode)"/>
       <param name="robot_id" value="$(arg robot_id)"/>
       <param name="world_frame" value="$(arg world_frame)"/>
       <param name="robot_radius" value="$(arg robot_radius)"/>
       <param name="footprint_radius" value="$(arg footprint_radius)"/>
+      <param name="wait_for_alignment" value="$(arg wait_for_alignment)"/>
     </node>
     <node if="$(eval team_config == '')" pkg="nodelet" type="nodelet" name="ssmi_planner"
           args="load roam/SsmiPlanner mapping_manager" output="screen">

@@ -30,6 +30,13 @@
   <arg name="camera_width" default="160" doc="[pixels]"/>
   <arg name="camera_height" default="120" doc="[pixels]"/>
   <arg name="camera_rate" default="10" doc="[Hz] camera frames"/>
+  <arg name="camera_x" default="0.2" doc="[m] camera ahead of the base centre"/>
+  <arg name="camera_z" default="0.5" doc="[m] camera above the ground"/>
+  <arg name="camera_pitch" default="0.1" doc="[rad] downward tilt of the camera"/>
+  <arg name="publish_camera_mount" default="true"
+       doc="false: tf robot_id/base_link -> robot_id/camera comes from elsewhere (launch/robot.launch)"/>
+  <arg name="aligner" default="$(arg align)"
+       doc="with align: start roam/AprilTagAligner here (false: launch/robot.launch runs it)"/>
   <arg name="classes" doc="class palette YAML; default: classes_village.yaml for the village, classes_office.yaml otherwise"
        default="$(eval find('roam') + '/config/classes_' + ('village' if arg('world') == 'village' else 'office') + '.yaml')"/>
 
@@ -54,6 +61,10 @@
       <param name="camera_width" value="$(arg camera_width)"/>
       <param name="camera_height" value="$(arg camera_height)"/>
       <param name="camera_rate" value="$(arg camera_rate)"/>
+      <param name="camera_x" value="$(arg camera_x)"/>
+      <param name="camera_z" value="$(arg camera_z)"/>
+      <param name="camera_pitch" value="$(arg camera_pitch)"/>
+      <param name="publish_camera_mount" value="$(arg publish_camera_mount)"/>
       <param name="tag_id" value="$(arg tag_id)"/>
       <param name="tag_size" value="$(arg tag_size)"/>
       <param name="tag_x" value="$(arg tag_x)"/>
@@ -65,7 +76,7 @@
   </group>
   <!-- The simulated tag is the world's: the aligner knows its true pose, as a team
        knows where it hung its tag. -->
-  <include if="$(arg align)" file="$(find roam)/launch/april_tag_aligner.launch">
+  <include if="$(eval align and aligner)" file="$(find roam)/launch/april_tag_aligner.launch">
     <arg name="robot_id" value="$(arg robot_id)"/>
     <arg name="manager" value="sim_manager"/>
     <arg name="tag_id" value="$(arg tag_id)"/>

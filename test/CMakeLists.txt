@@ -65,6 +65,12 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(roam_team_test ${catkin_LIBRARIES} roam_semantic_octomap_ros roam_sim_ros roam_sim_metrics)
   add_dependencies(roam_team_test roam_sim_nodelets roam_semantic_octomap_nodelets roam_ssmi_planner_nodelets
                    roam_consensus_nodelets)
+  # launch/robot.launch (platform jackal) with launch/sim_robot.launch as its drivers.
+  add_rostest_gtest(roam_robot_launch_test robot_launch.test robot_launch_test.cpp)
+  target_include_directories(roam_robot_launch_test PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(roam_robot_launch_test roam_sim_camera ${catkin_LIBRARIES})
+  add_dependencies(roam_robot_launch_test roam_sim_nodelets roam_semantic_octomap_nodelets roam_ssmi_planner_nodelets
+                   roam_consensus_nodelets roam_alignment_nodelets roam_peer_sync_node ${roam_EXPORTED_TARGETS})
   # roam_peer_sync between rostest's master (robot1) and a roscore the test starts
   # (robot2), with the publisher below on robot2's master.
   add_executable(peer_sync_test_talker peer_sync_test_talker.cpp)

@@ -2,13 +2,17 @@
 // outside the team, with this robot's own id, on another robot's topic, over the size
 // limit, or with an undecodable payload or plan are dropped with a warning and counted
 // in consensus_stats, while the node keeps running and still integrates a good map.
+// A node with ~wait_for_alignment sends nothing and drops everything until its
+// `aligned` says true.
 #include <diagnostic_msgs/DiagnosticArray.h>
 #include <gtest/gtest.h>
 #include <roam/LedgerMessage.h>
 #include <roam/SemanticOctomap.h>
 #include <roam/TeamPlanMessage.h>
 #include <ros/ros.h>
+#include <std_msgs/Bool.h>
 
+#include <atomic>
 #include <map>
 #include <mutex>
 #include <string>
@@ -20,23 +24,27 @@
 
 namespace {
 
-class ConsensusEdge : public ::testing::Test {
+/// The consensus node of robot `self` (test/consensus_edge.test) and the topics of its
+/// neighbour `peer`.
+class ConsensusNode : public ::testing::Test {
  protected:
-  ConsensusEdge()
+  ConsensusNode(const std::string& self, const std::string& peer)
       : log_(nh_),
-        map_options_(roam::mapOptionsFromRos(ros::NodeHandle("/robot1/semantic_mapping"))),
-        own_pub_(nh_.advertise<roam::SemanticOctomap>("/robot1/semantic_octomap", 1, true)),
-        map_pub_(nh_.advertise<roam::SemanticOctomap>("/robot2/roam/map_out", 10)),
-        plan_pub_(nh_.advertise<roam::TeamPlanMessage>("/robot2/roam/plan_out", 10)),
+        map_options_(roam::mapOptionsFromRos(ros::NodeHandle("/" + self + "/semantic_mapping"))),
+        own_pub_(nh_.advertise<roam::SemanticOctomap>("/" + self + "/semantic_octomap", 1, true)),
+        map_pub_(nh_.advertise<roam::SemanticOctomap>("/" + peer + "/roam/map_out", 10)),
+        plan_pub_(nh_.advertise<roam::TeamPlanMessage>("/" + peer + "/roam/plan_out", 10)),
         stats_sub_(nh_.subscribe<diagnostic_msgs::DiagnosticArray>(
-            "/robot1/consensus_stats", 10, [this](const diagnostic_msgs::DiagnosticArray::ConstPtr& m) {
+            "/" + self + "/consensus_stats", 10, [this](const diagnostic_msgs::DiagnosticArray::ConstPtr& m) {
               std::lock_guard<std::mutex> lock(mutex_);
               ++stats_count_;
               stats_.clear();
               for (const auto& kv : m->status.at(0).values) stats_[kv.key] = kv.value;
             })),
-        ledger_sub_(nh_.subscribe<roam::LedgerMessage>("/robot1/roam/ledger_out", 10,
+        ledger_sub_(nh_.subscribe<roam::LedgerMessage>("/" + self + "/roam/ledger_out", 10,
                                                       [this](const roam::LedgerMessage::ConstPtr&) { ++ledgers_; })),
+        maps_out_sub_(nh_.subscribe<roam::SemanticOctomap>(
+            "/" + self + "/roam/map_out", 10, [this](const roam::SemanticOctomap::ConstPtr&) { ++maps_out_; })),
         spinner_(2) {
     spinner_.start();
   }
@@ -91,9 +99,22 @@ class ConsensusEdge : public ::testing::Test {
   std::mutex mutex_;
   std::map<std::string, std::string> stats_;
   int stats_count_ = 0;
-  std::atomic<int> ledgers_{0};
-  ros::Subscriber stats_sub_, ledger_sub_;
+  std::atomic<int> ledgers_{0}, maps_out_{0};
+  ros::Subscriber stats_sub_, ledger_sub_, maps_out_sub_;
   ros::AsyncSpinner spinner_;
+};
+
+class ConsensusEdge : public ConsensusNode {
+ protected:
+  ConsensusEdge() : ConsensusNode("robot1", "robot2") {}
+};
+
+class ConsensusAlignment : public ConsensusNode {
+ protected:
+  ConsensusAlignment()
+      : ConsensusNode("robot4", "robot5"), aligned_pub_(nh_.advertise<std_msgs::Bool>("/robot4/aligned", 1, true)) {}
+
+  ros::Publisher aligned_pub_;
 };
 
 TEST_F(ConsensusEdge, DropsBadMessagesWithAWarningAndKeepsRunning) {
@@ -143,6 +164,32 @@ TEST_F(ConsensusEdge, DropsBadMessagesWithAWarningAndKeepsRunning) {
   EXPECT_GT(std::stod(stat("phi_robot2").empty() ? "0" : stat("phi_robot2")), 0.0);
   EXPECT_TRUE(roam::test::waitFor([&] { return ledgers_ > ledgers; }, 5.0));
   EXPECT_EQ(stat("messages_dropped"), "6");
+}
+
+TEST_F(ConsensusAlignment, SendsAndAcceptsNothingUntilAligned) {
+  ASSERT_TRUE(roam::test::waitFor([&] { return statsCount() > 0; }, 30.0)) << "the node is not up";
+  ASSERT_TRUE(roam::test::waitFor([&] { return map_pub_.getNumSubscribers() > 0; }, 10.0));
+  EXPECT_EQ(stat("aligned"), "false");
+  own_pub_.publish(mapMessage("robot4", 0.1, 2));
+
+  map_pub_.publish(mapMessage("robot5", 2.1, 3));
+  EXPECT_TRUE(dropped("not aligned", 1));
+  EXPECT_TRUE(warned("map message on the topic of 'robot5' dropped: not aligned"));
+  // Several map and ledger periods (0.5 s, 1 s) with the own map at hand: silence.
+  ros::WallDuration(3.0).sleep();
+  EXPECT_EQ(maps_out_, 0);
+  EXPECT_EQ(ledgers_, 0);
+  EXPECT_TRUE(stat("phi_robot5").empty());
+
+  std_msgs::Bool aligned;
+  aligned.data = true;
+  aligned_pub_.publish(aligned);
+  EXPECT_TRUE(roam::test::waitFor([&] { return stat("aligned") == "true"; }, 10.0));
+  EXPECT_TRUE(roam::test::waitFor([&] { return maps_out_ > 0 && ledgers_ > 0; }, 10.0));
+  map_pub_.publish(mapMessage("robot5", 2.1, 3));
+  EXPECT_TRUE(roam::test::waitFor([&] { return !stat("phi_robot5").empty(); }, 10.0));
+  EXPECT_GT(std::stod(stat("phi_robot5").empty() ? "0" : stat("phi_robot5")), 0.0);
+  EXPECT_EQ(stat("messages_dropped"), "1");
 }
 
 }  // namespace

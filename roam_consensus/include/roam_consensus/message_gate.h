@@ -25,7 +25,8 @@ class MessageGate {
   /// `robot_id` is unknown or this robot, differs from `topic_robot` (the robot whose
   /// topic carried it), or `bytes` exceeds `limit`.
   std::optional<int> admit(const std::string& topic_robot, const std::string& robot_id, size_t bytes, size_t limit);
-  /// Counts a message rejected after admission (e.g. an undecodable payload).
+  /// Counts a message rejected by the caller, after admission (e.g. an undecodable
+  /// payload) or instead of it (before the robot is aligned to the world frame).
   void reject(const std::string& reason);
 
   /// The team index of `robot_id`, or -1.

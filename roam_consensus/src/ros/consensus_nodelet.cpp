@@ -3,7 +3,8 @@
 // pose on roam/{map,plan,ledger,pose}_out, receives its neighbours' (the topology of the
 // team configuration) through a MessageGate, runs map consensus (Alg. 6) every t_m^int,
 // and the ledger (Alg. 8) and team planning rounds (Alg. 7), whose own row it sends to
-// roam/PathFollower as planned_path.
+// roam/PathFollower as planned_path. With ~wait_for_alignment it stays silent, drops
+// what the peers send and starts no round until the robot knows the world frame.
 //
 // The mapper's tree stays this robot's own observations: MapConsensus needs exactly
 // that as its input (the evidence step would count neighbours' evidence again if the
@@ -22,6 +23,7 @@
 #include <roam/TeamPlanMessage.h>
 #include <ros/ros.h>
 #include <ros/serialization.h>
+#include <std_msgs/Bool.h>
 #include <tf2_eigen/tf2_eigen.h>
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_listener.h>
@@ -123,6 +125,12 @@ class ConsensusNodelet : public nodelet::Nodelet {
     stats_pub_ = nh.advertise<diagnostic_msgs::DiagnosticArray>("consensus_stats", 1, true);
     subscribeNeighbours(nh, graph);
     status_sub_ = nh.subscribe("follower_status", 5, &ConsensusNodelet::onFollowerStatus, this);
+    aligned_ = !options_.wait_for_alignment;
+    if (options_.wait_for_alignment) {
+      alignment_sub_ = nh.subscribe(options_.alignment_topic, 1, &ConsensusNodelet::onAligned, this);
+      NODELET_INFO("waiting for '%s' before sending or accepting maps and plans",
+                   alignment_sub_.getTopic().c_str());
+    }
 
     map_publish_timer_ = nh.createWallTimer(ros::WallDuration(options_.map_publish_period),
                                             &ConsensusNodelet::onMapPublish, this);
@@ -169,13 +177,27 @@ class ConsensusNodelet : public nodelet::Nodelet {
     }
   }
 
+  /// roam/AprilTagAligner's latched verdict; false again after a ~realign.
+  void onAligned(const std_msgs::BoolConstPtr& msg) {
+    if (msg->data == aligned_) return;
+    aligned_ = msg->data;
+    NODELET_INFO("%s", aligned_ ? "aligned to the world frame: sending and accepting maps and plans"
+                                : "not aligned any more: sending and accepting nothing until aligned again");
+  }
+
   // --- what the neighbours send ---------------------------------------------------------
 
   /// The sender's team index when the gate admits the message, counting its bytes.
+  /// Before alignment every message is dropped: it is in a frame this robot cannot place.
   template <class M>
   std::optional<int> admit(const char* kind, const std::string& topic_robot, const M& msg, size_t limit) {
     const size_t bytes = wireBytes(msg);
     meter_->received(bytes);
+    if (!aligned_) {
+      gate_->reject("not aligned");
+      warnDropped(kind, topic_robot);
+      return std::nullopt;
+    }
     const std::optional<int> sender = gate_->admit(topic_robot, msg.robot_id, bytes, limit);
     if (!sender) warnDropped(kind, topic_robot);
     return sender;
@@ -248,7 +270,7 @@ class ConsensusNodelet : public nodelet::Nodelet {
   /// Every t_m^pub: the exchanged map to the neighbours, as a delta of what they hold.
   void onMapPublish(const ros::WallTimerEvent&) {
     const std::shared_ptr<const SharedSemanticMap> own = own_map_->map();
-    if (!own) return;
+    if (!own || !aligned_) return;
     own->read([&](const SemanticOcTree& tree) { consensus_->exchangedMap(tree, *exchanged_); });
     roam::SemanticOctomap msg = mapToMsg(sender_->encode(*exchanged_), map_options_, options_.robot_id);
     msg.header.stamp = ros::Time::now();
@@ -301,7 +323,8 @@ class ConsensusNodelet : public nodelet::Nodelet {
     }
   }
 
-  /// Every t_p^pub: pose and ledger out (a heartbeat), then Alg. 8 lines 2-7.
+  /// Every t_p^pub: pose and ledger out (a heartbeat), then Alg. 8 lines 2-7; before
+  /// alignment only the camera mount is looked up (the robot takes no part in rounds).
   void onLedger(const ros::WallTimerEvent&) {
     if (!mount_known_) {
       if (const std::optional<Eigen::Isometry3d> mount = lookUp(options_.base_frame, options_.camera_frame)) {
@@ -309,6 +332,7 @@ class ConsensusNodelet : public nodelet::Nodelet {
         mount_known_ = true;
       }
     }
+    if (!aligned_) return;
     const std::optional<Eigen::Isometry3d> pose = lookUp(options_.world_frame, options_.base_frame);
     if (pose) {
       team_poses_[options_.self] = *pose;
@@ -370,7 +394,8 @@ class ConsensusNodelet : public nodelet::Nodelet {
 
   /// Alg. 7 lines 3-19, one iteration per period; each plan goes out (line 20).
   void onPlanIteration(const ros::WallTimerEvent&) {
-    if (!ledger_->planning()) return;
+    // A round that alignment was lost in (~realign) waits, its plans unsent.
+    if (!ledger_->planning() || !aligned_) return;
     if (!planner_->finished()) {
       // The prepared step may read the tree (Exp-3D casts its rays through it).
       const PlanIteration it =
@@ -433,7 +458,8 @@ class ConsensusNodelet : public nodelet::Nodelet {
     status.name = "roam_consensus: " + options_.robot_id;
     status.hardware_id = options_.robot_id;
     status.level = diagnostic_msgs::DiagnosticStatus::OK;
-    status.message = ledger_->planning() ? "planning" : (plan_finished_ ? "ready" : "executing");
+    status.message = !aligned_ ? "waiting for alignment"
+                               : (ledger_->planning() ? "planning" : (plan_finished_ ? "ready" : "executing"));
     auto add = [&status](const std::string& key, const std::string& value) {
       diagnostic_msgs::KeyValue kv;
       kv.key = key;
@@ -448,6 +474,7 @@ class ConsensusNodelet : public nodelet::Nodelet {
       phi_map += *phi_[j];
     }
     add("phi_map", std::to_string(phi_map));
+    add("aligned", aligned_ ? "true" : "false");
     add("map_integrations", std::to_string(consensus_->iterations()));
     add("map_integrate_ms", std::to_string(integrate_ms_));
     add("bytes_sent", std::to_string(meter_->sentBytes()));
@@ -501,6 +528,7 @@ class ConsensusNodelet : public nodelet::Nodelet {
   std::optional<ros::Time> last_path_stamp_;
   std::unique_ptr<RowProgress> row_progress_;
   bool row_tracked_ = false;  ///< a row is being driven (not looking around)
+  bool aligned_ = true;       ///< the world frame is known (always, without ~wait_for_alignment)
   ReasonThrottle log_throttle_{5.0};
 
   // ROS
@@ -509,7 +537,7 @@ class ConsensusNodelet : public nodelet::Nodelet {
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
   ros::Publisher map_pub_, plan_pub_, ledger_pub_, pose_pub_, team_map_pub_, path_pub_, stats_pub_;
   std::vector<ros::Subscriber> peer_subs_;
-  ros::Subscriber status_sub_;
+  ros::Subscriber status_sub_, alignment_sub_;
   ros::WallTimer map_publish_timer_, map_integrate_timer_, ledger_timer_, iteration_timer_, stats_timer_;
 };
 

@@ -35,9 +35,30 @@ size_t bytesParam(const ros::NodeHandle& nh, const std::string& name, size_t val
   return static_cast<size_t>(positiveParam(nh, name, static_cast<double>(value)));
 }
 
+/// The robot ids of ~team, the list of {id, master_uri} of a team file (roam_peer_sync's,
+/// config/team_two_masters.yaml), so that a real team is named in one file only.
+std::vector<std::string> teamFileIds(const ros::NodeHandle& nh) {
+  XmlRpc::XmlRpcValue team;
+  nh.getParam("team", team);
+  if (team.getType() != XmlRpc::XmlRpcValue::TypeArray) badParam("team", "expected a list of {id, master_uri}");
+  std::vector<std::string> ids;
+  for (int i = 0; i < team.size(); ++i) {
+    if (team[i].getType() != XmlRpc::XmlRpcValue::TypeStruct || !team[i].hasMember("id") ||
+        team[i]["id"].getType() != XmlRpc::XmlRpcValue::TypeString)
+      badParam("team", "entry " + std::to_string(i) + " has no string 'id'");
+    ids.push_back(static_cast<std::string>(team[i]["id"]));
+  }
+  return ids;
+}
+
 void readTeam(const ros::NodeHandle& nh, const std::string& ns_robot_id, ConsensusNodeOptions& o) {
-  if (!nh.getParam("robots", o.robots) || o.robots.empty())
-    badParam("robots", "must list the team's robot ids (config/team_*.yaml)");
+  if (nh.hasParam("robots") && nh.hasParam("team")) badParam("robots", "set either ~robots or ~team, not both");
+  if (nh.hasParam("team"))
+    o.robots = teamFileIds(nh);
+  else
+    nh.getParam("robots", o.robots);
+  if (o.robots.empty())
+    badParam("robots", "must list the team's robot ids (or ~team, a team file: config/team_two_masters.yaml)");
   nh.param("robot_id", o.robot_id, ns_robot_id);
   const auto it = std::find(o.robots.begin(), o.robots.end(), o.robot_id);
   if (it == o.robots.end()) badParam("robots", "does not hold this robot's id '" + o.robot_id + "'");
@@ -97,6 +118,9 @@ ConsensusNodeOptions consensusOptionsFromRos(const ros::NodeHandle& nh, const st
   nh.param("world_frame", o.world_frame, o.world_frame);
   nh.param("base_frame", o.base_frame, o.robot_id + "/base_link");
   nh.param("camera_frame", o.camera_frame, o.robot_id + "/camera");
+  nh.param("wait_for_alignment", o.wait_for_alignment, o.wait_for_alignment);
+  nh.param("alignment_topic", o.alignment_topic, o.alignment_topic);
+  if (o.alignment_topic.empty()) badParam("alignment_topic", "must not be empty");
   return o;
 }
 

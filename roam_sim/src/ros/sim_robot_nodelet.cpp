@@ -121,9 +121,10 @@ class SimRobotNodelet : public nodelet::Nodelet {
 
     // The fixed transforms, latched on /tf_static.
     const ros::Time now = ros::Time::now();
-    std::vector<geometry_msgs::TransformStamped> fixed{transformMsg(base_T_camera_, now, base_frame_, camera_frame_)};
+    std::vector<geometry_msgs::TransformStamped> fixed;
+    if (publish_camera_mount_) fixed.push_back(transformMsg(base_T_camera_, now, base_frame_, camera_frame_));
     if (publish_world_to_odom_) fixed.push_back(transformMsg(world_T_odom_, now, world_frame_, odom_frame_));
-    static_tf_.sendTransform(fixed);
+    if (!fixed.empty()) static_tf_.sendTransform(fixed);
 
     const ros::WallTime start = ros::WallTime::now();
     last_step_ = start;
@@ -183,6 +184,9 @@ class SimRobotNodelet : public nodelet::Nodelet {
     pnh.param("camera_x", cam_x, cam_x);
     pnh.param("camera_z", cam_z, cam_z);
     pnh.param("camera_pitch", cam_pitch, cam_pitch);
+    // false: the camera still sits there, but a robot's own launch publishes its mount
+    // (launch/robot.launch from the platform file), as on the real base.
+    pnh.param("publish_camera_mount", publish_camera_mount_, publish_camera_mount_);
     Eigen::Isometry3d body = Eigen::Isometry3d::Identity();
     body.translation() = Eigen::Vector3d(cam_x, 0.0, cam_z);
     body.linear() = Eigen::AngleAxisd(cam_pitch, Eigen::Vector3d::UnitY()).toRotationMatrix();  // > 0: looks down
@@ -384,6 +388,7 @@ class SimRobotNodelet : public nodelet::Nodelet {
   double rate_ = 50.0, cmd_timeout_ = 0.5;
   Eigen::Isometry3d world_T_odom_ = Eigen::Isometry3d::Identity();
   bool publish_world_to_odom_ = true;
+  bool publish_camera_mount_ = true;
   Eigen::Isometry3d base_T_camera_ = Eigen::Isometry3d::Identity();
   sim::CameraModel camera_;
   sim::RenderNoise noise_;

@@ -20,7 +20,7 @@ namespace roam {
 /// Everything roam/Consensus reads from its private parameters (config/team_*.yaml);
 /// defaults are Table 6.1's (the library's option structs) and the node's own below.
 struct ConsensusNodeOptions {
-  std::vector<std::string> robots;  ///< ~robots: the team, in team order
+  std::vector<std::string> robots;  ///< ~robots, else the ids of ~team (a team file): the team, in team order
   std::string robot_id;             ///< ~robot_id (default: the namespace)
   int self = 0;                     ///< index of robot_id in robots
   Topology topology = Topology::kFull;
@@ -44,15 +44,21 @@ struct ConsensusNodeOptions {
   std::string world_frame = "world";
   std::string base_frame;    ///< default <robot_id>/base_link
   std::string camera_frame;  ///< default <robot_id>/camera
+  /// Until ~alignment_topic (std_msgs/Bool of roam/AprilTagAligner) says true, maps,
+  /// plans and poses would be in the wrong frame: nothing is sent, every peer message is
+  /// dropped and no round starts. Off for a simulated team, which shares one world frame.
+  bool wait_for_alignment = false;
+  std::string alignment_topic = "aligned";
 };
 
-/// Reads and checks ~robots, ~robot_id, ~topology, ~mode, ~map_local_step,
+/// Reads and checks ~robots (or ~team), ~robot_id, ~topology, ~mode, ~map_local_step,
 /// ~map_consensus_step, ~map_gradient_step, ~map_min_change, ~map_full_period,
 /// ~plan_consensus_step, ~plan_gradient_step, ~overlap_weight, ~overlap_distance,
 /// ~gamma, ~plan_iterations, ~plan_max_step, ~horizon, ~ready_fraction,
 /// ~silence_timeout, ~map_publish_period, ~map_integrate_period, ~plan_publish_period,
 /// ~plan_iteration_period, ~plan_timeout, ~row_view_range, ~row_done_fraction, ~max_map_bytes, ~max_message_bytes,
-/// ~peer_prefix, ~world_frame, ~base_frame, ~camera_frame. Throws
+/// ~peer_prefix, ~world_frame, ~base_frame, ~camera_frame, ~wait_for_alignment,
+/// ~alignment_topic. Throws
 /// std::invalid_argument naming the parameter. `ns_robot_id`: the default robot id.
 ConsensusNodeOptions consensusOptionsFromRos(const ros::NodeHandle& private_nh, const std::string& ns_robot_id);
 
