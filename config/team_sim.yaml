@@ -25,10 +25,11 @@ overlap_distance: 20.0          # [m] d_q
 gamma: [1.0, 1.0, 1.0, 0.1, 0.1, 0.1]  # Gamma on [rho; theta]
 plan_max_step: 1.0              # [m] longest gradient step of a pose per iteration
 plan_publish_period: 1.0        # [s] t_p^pub: ledger and pose
-plan_iteration_period: 0.1      # [s] between iterations; every iteration's plan is sent
-ready_fraction: 0.3             # thresh_p
+plan_iteration_period: 0.2      # [s] between iterations; every iteration's plan is sent
+ready_fraction: 0.4             # thresh_p
 silence_timeout: 5.0            # [s] a robot not heard of for longer is not ready, not counted
 plan_timeout: 30.0              # [s] a plan still executing after this counts as finished
+frontier_separation: 3.0        # [m] line 1: each robot in team order its best frontier this far from those taken before
 row_view_range: 4.0             # [m] how far the own row's views count (RowProgress)
 row_done_fraction: 0.2          # ready for the next round while driving once < 20 % of the ground the row would see is unknown
 

@@ -243,5 +243,38 @@ TEST(ViewpointGradient, IsTheViewpointObjectivesGradientAndFrontierPlansStartThe
   for (int tau = 0; tau < 5; ++tau) EXPECT_EQ(plan.pose(2, tau).matrix(), team[2].matrix());
 }
 
+TEST(FrontierTeamPlan, RobotsStandingTogetherTakeFrontiersApartWithASeparation) {
+  // A corridor 12 m x 2 m between walls: its two open ends are the only frontiers, the
+  // east one nearer to both robots.
+  test_maps::TestMap map;
+  map.explore(-6.0, -1.0, 6.0, 1.0, 3);
+  for (const double y : {-1.4, 1.0})
+    map.observe(Eigen::AlignedBox3d(Eigen::Vector3d(-6.0, y, 0.0), Eigen::Vector3d(6.0, y + 0.4, 1.6)),
+                test_maps::kWall, 3);
+  map.project();
+  ExplorationOptions exploration;
+  exploration.objective = ExplorationObjective::kFrontier;
+  exploration.path.robot_radius = 0.3;
+  const SensorPattern pattern = SensorPattern::lidar(16, M_PI / 2, 1, 0.0, 0.0, 6.0);
+  const std::vector<Eigen::Isometry3d> team{planar(1.0, 0.0, 0.0), planar(1.2, 0.0, 0.0)};
+  auto end_x = [](const TeamPlan& plan, int l) { return plan.pose(l, 4).translation().x(); };
+
+  const TeamPlan as_printed = frontierTeamPlan(map.tree, map.grid, team, pattern, exploration, 5);
+  EXPECT_GT(end_x(as_printed, 0), 4.0);
+  EXPECT_GT(end_x(as_printed, 1), 4.0);  // both head east
+
+  const TeamPlan apart = frontierTeamPlan(map.tree, map.grid, team, pattern, exploration, 5, 3.0);
+  EXPECT_GT(end_x(apart, 0), 4.0);  // the first in team order keeps its best
+  EXPECT_LT(end_x(apart, 1), -4.0);
+
+  // Only one frontier left (the west end walled off): both take it.
+  map.observe(Eigen::AlignedBox3d(Eigen::Vector3d(-6.0, -1.0, 0.0), Eigen::Vector3d(-5.6, 1.0, 1.6)),
+              test_maps::kWall, 3);
+  map.project();
+  const TeamPlan one = frontierTeamPlan(map.tree, map.grid, team, pattern, exploration, 5, 3.0);
+  EXPECT_GT(end_x(one, 0), 4.0);
+  EXPECT_GT(end_x(one, 1), 4.0);
+}
+
 }  // namespace
 }  // namespace roam

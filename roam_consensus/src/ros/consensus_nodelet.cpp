@@ -387,7 +387,8 @@ class ConsensusNodelet : public nodelet::Nodelet {
     const TeamPlan initial = team_map_->read([&](const SemanticOcTree& team) {
       grid_ = trail_->applyTo(projectToGrid(team, projection_));
       if (options_.plan.iterations > 0) optimizer_->prepare(team, grid_);
-      return frontierTeamPlan(team, grid_, poses, pattern_, exploration_.exploration, options_.horizon);
+      return frontierTeamPlan(team, grid_, poses, pattern_, exploration_.exploration, options_.horizon,
+                              options_.frontier_separation);
     });
     planner_->start(round, initial);
     NODELET_INFO("round %llu: initial team plan in %.0f ms, with %zu robots planning",

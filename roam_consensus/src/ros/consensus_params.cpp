@@ -109,6 +109,7 @@ ConsensusNodeOptions consensusOptionsFromRos(const ros::NodeHandle& nh, const st
   o.plan_publish_period = positiveParam(nh, "plan_publish_period", o.plan_publish_period);
   o.plan_iteration_period = positiveParam(nh, "plan_iteration_period", o.plan_iteration_period);
   o.plan_timeout = positiveParam(nh, "plan_timeout", o.plan_timeout);
+  o.frontier_separation = nonNegativeParam(nh, "frontier_separation", o.frontier_separation);
   o.row.range = positiveParam(nh, "row_view_range", o.row.range);
   o.row.done_fraction = nonNegativeParam(nh, "row_done_fraction", o.row.done_fraction);
   if (o.row.done_fraction >= 1.0) badParam("row_done_fraction", "must be below 1");

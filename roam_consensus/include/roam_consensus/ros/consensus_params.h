@@ -35,6 +35,9 @@ struct ConsensusNodeOptions {
   double plan_publish_period = 1.0;    ///< [s] t_p^pub: ledger and pose
   double plan_iteration_period = 0.2;  ///< [s] between Alg. 7 iterations (each one's plan is broadcast)
   double plan_timeout = 30.0;          ///< [s] a plan still executing after this counts as finished
+  /// [m] line 1 serves the robots in team order, each its best frontier this far from
+  /// those taken before (frontierTeamPlan); 0: every robot its own best, as printed.
+  double frontier_separation = 3.0;
   /// When the own row has done its job: the robot is ready for the next round while
   /// it still drives (~row_view_range, ~row_done_fraction).
   RowProgressOptions row;
@@ -56,7 +59,7 @@ struct ConsensusNodeOptions {
 /// ~plan_consensus_step, ~plan_gradient_step, ~overlap_weight, ~overlap_distance,
 /// ~gamma, ~plan_iterations, ~plan_max_step, ~horizon, ~ready_fraction,
 /// ~silence_timeout, ~map_publish_period, ~map_integrate_period, ~plan_publish_period,
-/// ~plan_iteration_period, ~plan_timeout, ~row_view_range, ~row_done_fraction, ~max_map_bytes, ~max_message_bytes,
+/// ~plan_iteration_period, ~plan_timeout, ~frontier_separation, ~row_view_range, ~row_done_fraction, ~max_map_bytes, ~max_message_bytes,
 /// ~peer_prefix, ~world_frame, ~base_frame, ~camera_frame, ~wait_for_alignment,
 /// ~alignment_topic. Throws
 /// std::invalid_argument naming the parameter. `ns_robot_id`: the default robot id.
