@@ -30,6 +30,7 @@
 #include "roam_alignment/ros/aligner_params.h"
 #include "roam_alignment/ros/camera_conversion.h"
 #include "roam_alignment/tag_aligner.h"
+#include "semantic_octomap/ros/param_checks.h"
 #include "semantic_octomap/ros/reason_throttle.h"
 
 namespace roam {
@@ -57,8 +58,7 @@ class AprilTagAlignerNodelet : public nodelet::Nodelet {
   void onInit() override {
     ros::NodeHandle& nh = getNodeHandle();
     ros::NodeHandle& pnh = getPrivateNodeHandle();
-    std::string ns = nh.getNamespace();
-    while (!ns.empty() && ns.front() == '/') ns.erase(ns.begin());
+    const std::string ns = namespaceRobotId(nh);
     try {
       params_ = alignerParamsFromRos(pnh, ns);
       aligner_ = std::make_unique<alignment::TagAligner>(params_.aligner);

@@ -46,6 +46,7 @@
 #include "semantic_octomap/grid_projection.h"
 #include "semantic_octomap/map_codec.h"
 #include "semantic_octomap/ros/mapping_params.h"
+#include "semantic_octomap/ros/param_checks.h"
 #include "semantic_octomap/ros/reason_throttle.h"
 #include "semantic_octomap/ros/semantic_map_source.h"
 #include "ssmi_planner/robot_trail.h"
@@ -74,8 +75,7 @@ class ConsensusNodelet : public nodelet::Nodelet {
   void onInit() override {
     ros::NodeHandle& nh = getNodeHandle();
     ros::NodeHandle& pnh = getPrivateNodeHandle();
-    std::string ns = nh.getNamespace();
-    while (!ns.empty() && ns.front() == '/') ns.erase(ns.begin());
+    const std::string ns = namespaceRobotId(nh);
     try {
       options_ = consensusOptionsFromRos(pnh, ns);
       const MapperDescription mapper = mapperDescriptionFromRos(nh, pnh);

@@ -141,8 +141,7 @@ class SimRobotNodelet : public nodelet::Nodelet {
   // --- parameters ------------------------------------------------------------------
 
   void readParams(ros::NodeHandle& pnh) {
-    std::string ns = getNodeHandle().getNamespace();
-    while (!ns.empty() && ns.front() == '/') ns.erase(ns.begin());
+    const std::string ns = namespaceRobotId(getNodeHandle());
     pnh.param("robot_id", robot_id_, ns);
     if (robot_id_.empty()) badParam("robot_id", "must not be empty (default: the namespace)");
     pnh.param("world_frame", world_frame_, std::string("world"));

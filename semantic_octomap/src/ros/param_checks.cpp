@@ -4,6 +4,12 @@
 
 namespace roam {
 
+std::string namespaceRobotId(const ros::NodeHandle& nh) {
+  std::string ns = nh.getNamespace();
+  while (!ns.empty() && ns.front() == '/') ns.erase(ns.begin());
+  return ns;
+}
+
 void badParam(const std::string& name, const std::string& why) {
   throw std::invalid_argument("parameter ~" + name + ": " + why);
 }

@@ -67,8 +67,7 @@ class PathFollowerNodelet : public nodelet::Nodelet {
   }
 
   void readParams(ros::NodeHandle& pnh) {
-    std::string ns = getNodeHandle().getNamespace();
-    while (!ns.empty() && ns.front() == '/') ns.erase(ns.begin());
+    const std::string ns = namespaceRobotId(getNodeHandle());
     pnh.param("world_frame", world_frame_, std::string("world"));
     pnh.param("base_frame", base_frame_, ns + "/base_link");
     rate_ = positiveParam(pnh, "rate", rate_);

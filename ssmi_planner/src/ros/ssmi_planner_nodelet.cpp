@@ -68,8 +68,7 @@ class SsmiPlannerNodelet : public nodelet::Nodelet {
   }
 
   void readParams(ros::NodeHandle& pnh) {
-    std::string ns = getNodeHandle().getNamespace();
-    while (!ns.empty() && ns.front() == '/') ns.erase(ns.begin());
+    const std::string ns = namespaceRobotId(getNodeHandle());
     pnh.param("robot_id", robot_id_, ns);
     pnh.param("world_frame", world_frame_, std::string("world"));
     pnh.param("base_frame", base_frame_, robot_id_ + "/base_link");

@@ -10,6 +10,10 @@
 
 namespace roam {
 
+/// `nh`'s namespace without its leading '/': the robot id a node defaults to (a
+/// robot's nodes run in /<robot_id>).
+std::string namespaceRobotId(const ros::NodeHandle& nh);
+
 /// Throws std::invalid_argument("parameter ~name: why").
 [[noreturn]] void badParam(const std::string& name, const std::string& why);
 
