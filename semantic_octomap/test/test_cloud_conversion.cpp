@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <limits>
+#include <utility>
 #include <stdexcept>
 
 #include "semantic_octomap/ros/cloud_conversion.h"
@@ -43,6 +44,25 @@ TEST(CloudConversion, RefusesFieldsBeyondThePointWhateverTheirOffset) {
       field(msg, name).offset = offset;
       EXPECT_THROW(fromPointCloud2(msg), std::invalid_argument) << name << " at " << offset;
     }
+  }
+}
+
+// Found by scripts/fuzz cloud_conversion (a 10 s "slow unit"): a cloud of width 0 and
+// 2^32 - 1 rows passes every size check, and was walked row by row.
+TEST(CloudConversion, EmptyCloudsOfAnyShapeAreEmpty) {
+  for (const auto& [width, height] : {std::pair<uint32_t, uint32_t>{0, std::numeric_limits<uint32_t>::max()},
+                                       std::pair<uint32_t, uint32_t>{std::numeric_limits<uint32_t>::max(), 0}}) {
+    sensor_msgs::PointCloud2 msg = sampleCloud();
+    msg.width = width;
+    msg.height = height;
+    msg.row_step = width == 0 ? 0 : msg.row_step;
+    msg.data.clear();
+    if (width != 0) {
+      EXPECT_THROW(fromPointCloud2(msg), std::invalid_argument);  // row_step < width x point_step
+      continue;
+    }
+    const LabelledCloud back = fromPointCloud2(msg);
+    EXPECT_EQ(back.size(), 0u);
   }
 }
 

@@ -129,6 +129,9 @@ LabelledCloud fromPointCloud2(const sensor_msgs::PointCloud2& msg) {
   }
 
   LabelledCloud cloud;
+  // Not one pass over the rows of an empty cloud: width 0 with 2^32 - 1 rows passes every
+  // check above and took 10 s (the cloud_conversion fuzzer's slow unit).
+  if (points == 0) return cloud;
   cloud.points.reserve(points);
   cloud.labels.reserve(points);
   if (has_rgb) cloud.colours.reserve(points);
