@@ -13,6 +13,7 @@ and with --consensus also
     phi_map: F             sum over the neighbours of phi_ij (6.2) at the last integration
     bytes_per_s: B         mean bytes the robot sent per second (all roam/*_out topics)
     bytes_per_s_per_m2: C  bytes_per_s / ground area covered [m^2]
+    bytes_per_s_<kind>: D  of it, the map, plan, ledger and pose messages
 Exits 1 when some robot's metrics never arrived.
 """
 import argparse
@@ -85,6 +86,8 @@ class Monitor:
             area = self.covered_m2()
             lines += [f"{prefix}phi_map: {self.stat('phi_map'):.6g}", f"{prefix}bytes_per_s: {rate:.1f}",
                       f"{prefix}bytes_per_s_per_m2: {rate / area if area > 0 else float('nan'):.3f}"]
+            for kind in ("map", "plan", "ledger", "pose"):
+                lines.append(f"{prefix}bytes_per_s_{kind}: {self.stat('bytes_sent_per_s ' + kind):.1f}")
         return lines
 
 

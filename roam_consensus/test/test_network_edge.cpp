@@ -50,12 +50,21 @@ TEST(MessageGate, RefusesBadTeams) {
 TEST(BandwidthMeter, MeanRatesSinceTheStart) {
   BandwidthMeter meter(10.0);
   EXPECT_EQ(meter.sentPerSecond(10.0), 0.0);
-  meter.sent(300);
-  meter.sent(100);
-  meter.received(50);
-  EXPECT_EQ(meter.sentBytes(), 400u);
-  EXPECT_DOUBLE_EQ(meter.sentPerSecond(14.0), 100.0);
+  meter.sent(300, "map");
+  meter.sent(100, "plan");
+  meter.sent(20, "map");
+  meter.received(50, "ledger");
+  EXPECT_EQ(meter.sentBytes(), 420u);
+  EXPECT_DOUBLE_EQ(meter.sentPerSecond(14.0), 105.0);
   EXPECT_DOUBLE_EQ(meter.receivedPerSecond(15.0), 10.0);
+  // Per kind: what the budget goes to.
+  EXPECT_DOUBLE_EQ(meter.sentPerSecond("map", 14.0), 80.0);
+  EXPECT_DOUBLE_EQ(meter.sentPerSecond("plan", 14.0), 25.0);
+  EXPECT_EQ(meter.sentPerSecond("pose", 14.0), 0.0);
+  EXPECT_DOUBLE_EQ(meter.receivedPerSecond("ledger", 15.0), 10.0);
+  ASSERT_EQ(meter.sentByKind().size(), 2u);
+  EXPECT_EQ(meter.sentByKind().at("map"), 320u);
+  EXPECT_EQ(meter.receivedByKind().size(), 1u);
 }
 
 TEST(PlanningMode, SwitchesOffWhatSec662Says) {

@@ -192,7 +192,7 @@ class ConsensusNodelet : public nodelet::Nodelet {
   template <class M>
   std::optional<int> admit(const char* kind, const std::string& topic_robot, const M& msg, size_t limit) {
     const size_t bytes = wireBytes(msg);
-    meter_->received(bytes);
+    meter_->received(bytes, kind);
     if (!aligned_) {
       gate_->reject("not aligned");
       warnDropped(kind, topic_robot);
@@ -275,7 +275,7 @@ class ConsensusNodelet : public nodelet::Nodelet {
     roam::SemanticOctomap msg = mapToMsg(sender_->encode(*exchanged_), map_options_, options_.robot_id);
     msg.header.stamp = ros::Time::now();
     msg.header.frame_id = options_.world_frame;
-    meter_->sent(wireBytes(msg));
+    meter_->sent(wireBytes(msg), "map");
     map_pub_.publish(msg);
   }
 
@@ -344,12 +344,12 @@ class ConsensusNodelet : public nodelet::Nodelet {
       msg.header.frame_id = options_.world_frame;
       msg.robot_id = options_.robot_id;
       msg.pose = poseToMsg(*pose);
-      meter_->sent(wireBytes(msg));
+      meter_->sent(wireBytes(msg), "pose");
       pose_pub_.publish(msg);
     }
     roam::LedgerMessage ledger = ledgerToMsg(ledger_->publish(), options_.robot_id);
     ledger.header.stamp = ros::Time::now();
-    meter_->sent(wireBytes(ledger));
+    meter_->sent(wireBytes(ledger), "ledger");
     ledger_pub_.publish(ledger);
 
     const double now = clock();
@@ -416,7 +416,7 @@ class ConsensusNodelet : public nodelet::Nodelet {
     roam::TeamPlanMessage msg = planToMsg(planner_->plan(), options_.robot_id, planner_->round(), planner_->iteration());
     msg.header.stamp = ros::Time::now();
     msg.header.frame_id = options_.world_frame;
-    meter_->sent(wireBytes(msg));
+    meter_->sent(wireBytes(msg), "plan");
     plan_pub_.publish(msg);
   }
 
@@ -487,6 +487,10 @@ class ConsensusNodelet : public nodelet::Nodelet {
     add("bytes_received", std::to_string(meter_->receivedBytes()));
     add("bytes_sent_per_s", std::to_string(meter_->sentPerSecond(now)));
     add("bytes_received_per_s", std::to_string(meter_->receivedPerSecond(now)));
+    for (const auto& [kind, bytes] : meter_->sentByKind())
+      add("bytes_sent_per_s " + kind, std::to_string(meter_->sentPerSecond(kind, now)));
+    for (const auto& [kind, bytes] : meter_->receivedByKind())
+      add("bytes_received_per_s " + kind, std::to_string(meter_->receivedPerSecond(kind, now)));
     add("messages_dropped", std::to_string(gate_->dropped()));
     for (const auto& [kind, count] : gate_->droppedByKind()) add("dropped " + kind, std::to_string(count));
     add("round", std::to_string(ledger_->round()));
