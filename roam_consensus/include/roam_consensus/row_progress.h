@@ -32,8 +32,9 @@ struct RowProgressOptions {
 /// from every viewpoint through the grid up to `range` or the first obstacle cell;
 /// the unknown cells met (outside the grid is unknown) are counted once. A fraction of
 /// the row's information (eq. 4.6) would not tell "seen": under the default clamping
-/// known free space keeps much of it (measured: 0.54 of a row's information was left
-/// once everything it looks at had been mapped free).
+/// known free space keeps much of it (measured once, with a TrajectoryInformation
+/// variant of test_row_progress: 0.54 of a row's information was left once everything
+/// it looks at had been mapped free).
 class RowProgress {
  public:
   /// Throws std::invalid_argument for bad options or a pattern without horizontal rays.

@@ -282,9 +282,7 @@ class ConsensusNodelet : public nodelet::Nodelet {
   /// Every t_m^int: the neighbours' maps heard since the last time into the team map.
   /// The own tree is read under the mapper's read lock (the mapper waits for the
   /// integration, ~tens of ms on an office), the team map written under its write lock.
-  void onMapIntegrate(const ros::WallTimerEvent&) { integrateMaps(); }
-
-  void integrateMaps() {
+  void onMapIntegrate(const ros::WallTimerEvent&) {
     const std::shared_ptr<const SharedSemanticMap> own = own_map_->map();
     if (!own) return;
     try {
@@ -377,9 +375,6 @@ class ConsensusNodelet : public nodelet::Nodelet {
 
   /// Alg. 7 line 1 on the team map.
   void startRound(uint64_t round) {
-    // Before the first integration the team map is empty and every row would turn on
-    // the spot: the first round plans on the own map and what has arrived by then.
-    if (consensus_->iterations() == 0) integrateMaps();
     std::vector<Eigen::Isometry3d> poses;
     for (const std::optional<Eigen::Isometry3d>& p : team_poses_)
       poses.push_back(p ? *p : *team_poses_[options_.self]);  // an unheard robot's row starts at ours
