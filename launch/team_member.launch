@@ -1,7 +1,8 @@
 <launch>
   <!-- One robot of a simulated team (launch/team_sim.launch): roam/SimRobot at its start
        pose (launch/sim_robot.launch) and its full stack, mapping, roam/Consensus and
-       roam/PathFollower (launch/explore.launch with team_config). -->
+       roam/PathFollower (launch/explore.launch with team_config); with team_file also
+       roam_peer_sync (launch/peer_sync.launch). -->
   <arg name="robot_id"/>
   <arg name="start_x"/>
   <arg name="start_y"/>
@@ -17,6 +18,7 @@
   <arg name="robots"/>
   <arg name="topology"/>
   <arg name="mode"/>
+  <arg name="team_file" default="" doc="a team file: this robot is on its own master and peer sync runs beside it"/>
 
   <include file="$(find roam)/launch/sim_robot.launch">
     <arg name="robot_id" value="$(arg robot_id)"/>
@@ -37,7 +39,12 @@
     <arg name="footprint_radius" value="$(arg footprint_radius)"/>
     <arg name="team_config" value="$(arg team_config)"/>
     <arg name="team_robots" value="$(arg robots)"/>
+    <arg name="team_file" value="$(arg team_file)"/>
     <arg name="team_topology" value="$(arg topology)"/>
     <arg name="team_mode" value="$(arg mode)"/>
+  </include>
+  <include if="$(eval team_file != '')" file="$(find roam)/launch/peer_sync.launch">
+    <arg name="robot_id" value="$(arg robot_id)"/>
+    <arg name="team_file" value="$(arg team_file)"/>
   </include>
 </launch>

@@ -14,6 +14,12 @@ and with --consensus also
     bytes_per_s: B         mean bytes the robot sent per second (all roam/*_out topics)
     bytes_per_s_per_m2: C  bytes_per_s / ground area covered [m^2]
     bytes_per_s_<kind>: D  of it, the map, plan, ledger and pose messages
+    round: R               the planning round it was in at the end
+and with --cut-link PEER:START:DURATION (the link to PEER is down from START for DURATION s)
+    phi_<PEER>_before_cut: P       phi to PEER (6.2) at the last integration before the cut
+    phi_<PEER>_after_restore: Q    at the first integration of PEER's map after the link is back
+    link_restore_to_agreement_s: T from the link's return to the first integration with phi
+                                   to PEER below P (nan: not within the run)
 Exits 1 when some robot's metrics never arrived.
 """
 import argparse
@@ -28,9 +34,53 @@ from roam.msg import GroundTruthMetrics
 from std_msgs.msg import Bool
 
 
+def say(text):
+    """Prints text and its newline in one write: the monitors of a multi-master team share
+    the terminal, and print() may split a line between two writes."""
+    sys.stdout.write(text + "\n")
+    sys.stdout.flush()
+
+
+class LinkCutWatch:
+    """phi to one peer around a link cut, by the time of the integration that computed it
+    (consensus_stats keeps the last value while the link is down): the last value before
+    the cut, the first after the link is back, and when it is below the first again."""
+
+    def __init__(self, spec, start_time):
+        peer, start, duration = spec.rsplit(":", 2)
+        self.peer = peer
+        self.start_time = start_time
+        self.start = float(start)
+        self.end = self.start + float(duration)
+        self.before = None
+        self.first_after = None
+        self.agreement_after = None
+
+    def update(self, stats):
+        phi, stamp = stats.get("phi_" + self.peer), stats.get(f"phi_{self.peer} stamp")
+        if phi is None or stamp is None:
+            return
+        phi, at = float(phi), float(stamp) - self.start_time
+        if at < self.start:
+            self.before = phi
+        elif at >= self.end:
+            if self.first_after is None:
+                self.first_after = phi
+            if self.agreement_after is None and self.before is not None and phi < self.before:
+                self.agreement_after = at - self.end
+
+    def results(self, prefix):
+        nan = float("nan")
+        value = lambda v: v if v is not None else nan
+        return [f"{prefix}phi_{self.peer}_before_cut: {value(self.before):.6g}",
+                f"{prefix}phi_{self.peer}_after_restore: {value(self.first_after):.6g}",
+                f"{prefix}link_restore_to_agreement_s: {value(self.agreement_after):.1f}"]
+
+
 class Monitor:
-    def __init__(self, robot_id, consensus):
+    def __init__(self, robot_id, consensus, link_cut=None):
         self.robot_id = robot_id
+        self.link_cut = link_cut
         self.metrics = None
         self.stats = {}
         self.done = False
@@ -51,6 +101,8 @@ class Monitor:
     def _on_stats(self, msg):
         for status in msg.status:
             self.stats = {kv.key: kv.value for kv in status.values}
+        if self.link_cut is not None:
+            self.link_cut.update(self.stats)
 
     def _on_pose(self, msg):
         p = (msg.pose.position.x, msg.pose.position.y)
@@ -88,6 +140,9 @@ class Monitor:
                       f"{prefix}bytes_per_s_per_m2: {rate / area if area > 0 else float('nan'):.3f}"]
             for kind in ("map", "plan", "ledger", "pose"):
                 lines.append(f"{prefix}bytes_per_s_{kind}: {self.stat('bytes_sent_per_s ' + kind):.1f}")
+            lines.append(f"{prefix}round: {self.stats.get('round', 'nan')}")
+        if self.link_cut is not None:
+            lines += self.link_cut.results(prefix)
         return lines
 
 
@@ -100,36 +155,46 @@ def main():
     parser.add_argument("--every", type=float, default=10.0)
     parser.add_argument("--settle", type=float, default=6.0,
                         help="seconds to wait for a last evaluation once the planner is done")
+    parser.add_argument("--prefix", action="store_true",
+                        help="prefix the lines with the robot id even for one robot (one monitor per master)")
+    parser.add_argument("--start-time", type=float,
+                        help="time zero as seconds since the epoch (monitors of several masters share it)")
+    parser.add_argument("--cut-link", metavar="PEER:START:DURATION",
+                        help="the link to PEER is down from START s for DURATION s: measure phi to PEER around it")
     args = parser.parse_args(rospy.myargv()[1:])
     robot_ids = args.robot_ids or ["robot1"]
-    rospy.init_node("explore_monitor", disable_signals=True)
-    monitors = [Monitor(robot_id, args.consensus) for robot_id in robot_ids]
-    prefix = {m.robot_id: ("" if len(monitors) == 1 else f"{m.robot_id} ") for m in monitors}
-    start = time.monotonic()
+    if args.cut_link and len(robot_ids) != 1:
+        parser.error("--cut-link is for the monitor of one robot")
+    rospy.init_node("explore_monitor", anonymous=True, disable_signals=True)
+    start = args.start_time if args.start_time is not None else time.time()
+    clock = lambda: time.time() - start
+    monitors = [Monitor(robot_id, args.consensus, LinkCutWatch(args.cut_link, start) if args.cut_link else None)
+                for robot_id in robot_ids]
+    prefix = {m.robot_id: ("" if len(monitors) == 1 and not args.prefix else f"{m.robot_id} ") for m in monitors}
     next_line = args.every
     done_at = None
     while not rospy.is_shutdown():
-        elapsed = time.monotonic() - start
+        elapsed = clock()
         if elapsed >= args.seconds:
             break
         if done_at is None and all(m.done for m in monitors):
             done_at = elapsed
-            print(f"t = {elapsed:5.0f} s  the planner reports the exploration done", flush=True)
+            say(f"t = {elapsed:5.0f} s  the planner reports the exploration done")
         if done_at is not None and elapsed >= done_at + args.settle:
             break
         if elapsed >= next_line:
             for m in monitors:
-                print(m.line(elapsed, prefix[m.robot_id]), flush=True)
+                say(m.line(elapsed, prefix[m.robot_id]))
             next_line += args.every
         time.sleep(0.2)
     for m in monitors:
-        print(m.line(time.monotonic() - start, prefix[m.robot_id]), flush=True)
+        say(m.line(clock(), prefix[m.robot_id]))
     missing = [m.robot_id for m in monitors if m.metrics is None]
     if missing:
         print(f"explore: no ground-truth metrics arrived for {', '.join(missing)}", file=sys.stderr)
         return 1
     for m in monitors:
-        print("\n".join(m.results(prefix[m.robot_id])), flush=True)
+        say("\n".join(m.results(prefix[m.robot_id])))
     return 0
 
 

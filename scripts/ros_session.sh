@@ -2,10 +2,11 @@
 # its own roscore on a free port, background processes tracked by PID and stopped in
 # reverse order on exit or Ctrl-C. Sourced after common.sh; the caller sets
 # session_name (for messages) and may define session_on_failure (runs when the script
-# fails, before the processes stop). With ROAM_KEEP_LOGS=DIR in the environment the
+# fails, before the processes stop) and session_on_exit (runs after they stopped). With ROAM_KEEP_LOGS=DIR in the environment the
 # session's logs (the spawned processes' output, ROS logs) are copied to DIR at the end.
 #
 #   session_start              temp dir $session_tmp, roscore, ROS_MASTER_URI exported
+#   session_open               only the temp dir and the clean-up (the caller starts masters)
 #   session_spawn NAME SIG CMD...  runs CMD in the background, log $session_tmp/NAME.log;
 #                              SIG (INT or TERM) is what stops it; its PID in $spawned_pid
 #   session_stop PID           stops one spawned process now
@@ -35,6 +36,7 @@ session_cleanup() {
   for ((i = ${#session_pids[@]} - 1; i >= 0; i--)); do
     [ -n "${session_pids[i]}" ] && session_kill "${session_pids[i]}" "${session_signals[i]}" "${session_names[i]}"
   done
+  declare -F session_on_exit >/dev/null && session_on_exit
   if [ -n "${ROAM_KEEP_LOGS:-}" ]; then
     mkdir -p "$ROAM_KEEP_LOGS" && cp -r "$session_tmp"/. "$ROAM_KEEP_LOGS"/ && echo "== logs kept in $ROAM_KEEP_LOGS"
   fi
@@ -70,15 +72,24 @@ session_wait_until() {
   done
 }
 
-session_start() {
+session_open() {
   set +u  # catkin's setup.bash reads unset variables
   source "$ws/devel/setup.bash"
   set -u
   session_tmp=$(mktemp -d "/tmp/roam_${session_name}.XXXXXX")
   trap session_cleanup EXIT
   trap 'exit 130' INT TERM
+}
+
+# free_port: a TCP port nobody listens on now.
+free_port() {
+  python3 -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1]); s.close()'
+}
+
+session_start() {
+  session_open
   local port
-  port=$(python3 -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1]); s.close()')
+  port=$(free_port)
   export ROS_MASTER_URI=http://localhost:$port ROS_HOSTNAME=localhost ROS_LOG_DIR=$session_tmp/ros
   step "roscore on port $port"
   session_spawn roscore TERM roscore -p "$port"

@@ -69,6 +69,14 @@ if(CATKIN_ENABLE_TESTING)
   add_dependencies(roam_team_test roam_sim_nodelets roam_semantic_octomap_nodelets roam_ssmi_planner_nodelets
                    roam_consensus_nodelets)
   add_dependencies(tests roam_team_test)
+  # scripts/team --multimaster --netns: three robots, each on its own master in its own
+  # network namespace; a link cut for 30 s and a robot killed mid-run (issue 9).
+  catkin_add_gtest(roam_team_multimaster_test team_multimaster_test.cpp)
+  target_link_libraries(roam_team_multimaster_test GTest::gtest_main)
+  target_compile_definitions(roam_team_multimaster_test PRIVATE ROAM_REPOSITORY_DIR="${ROAM_REPOSITORY_DIR}"
+                             ROAM_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+  add_dependencies(roam_team_multimaster_test roam_sim_nodelets roam_semantic_octomap_nodelets
+                   roam_ssmi_planner_nodelets roam_consensus_nodelets roam_peer_sync_node ${roam_EXPORTED_TARGETS})
   # launch/robot.launch (platform jackal) with launch/sim_robot.launch as its drivers.
   add_rostest_gtest(roam_robot_launch_test robot_launch.test robot_launch_test.cpp)
   target_include_directories(roam_robot_launch_test PRIVATE ${catkin_INCLUDE_DIRS})

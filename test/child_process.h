@@ -11,6 +11,7 @@
 
 #include <chrono>
 #include <cstdlib>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -44,6 +45,22 @@ class ChildProcess {
   ~ChildProcess() { stop(); }
 
   pid_t pid() const { return pid_; }
+
+  /// Waits up to `timeout_s` for the child to exit by itself and returns its exit status
+  /// (128 + signal when a signal ended it), or nullopt when it still runs then (it is
+  /// left running: stop() or the destructor ends it) or had been stopped before.
+  std::optional<int> wait(double timeout_s) {
+    if (pid_ <= 0) return std::nullopt;
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+    int status = 0;
+    while (waitpid(pid_, &status, WNOHANG) == 0) {
+      if (std::chrono::steady_clock::now() > deadline) return std::nullopt;
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    }
+    killpg(pid_, SIGKILL);  // what it left behind in its group
+    pid_ = -1;
+    return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  }
 
   /// Sends `sig` to the process group and waits up to `grace_s` for the child to
   /// exit, then kills the group. Returns at once when it was already stopped.

@@ -116,7 +116,8 @@ class ConsensusNodelet : public nodelet::Nodelet {
     SharedMapDirectory::instance().offer(team_map_name_, team_map_);
     tf_listener_ = std::make_unique<tf2_ros::TransformListener>(tf_buffer_, nh);
 
-    map_pub_ = nh.advertise<roam::SemanticOctomap>("roam/map_out", 2);
+    map_pub_ = nh.advertise<roam::SemanticOctomap>(
+        "roam/map_out", 2, [this](const ros::SingleSubscriberPublisher& peer) { onMapSubscriber(peer); });
     plan_pub_ = nh.advertise<roam::TeamPlanMessage>("roam/plan_out", 5);
     ledger_pub_ = nh.advertise<roam::LedgerMessage>("roam/ledger_out", 5);
     pose_pub_ = nh.advertise<roam::RobotPoseMessage>("roam/pose_out", 5);
@@ -294,7 +295,7 @@ class ConsensusNodelet : public nodelet::Nodelet {
         return r;
       });
       integrate_ms_ = (ros::WallTime::now() - start).toSec() * 1e3;
-      for (const auto& [j, phi] : result.discrepancy) phi_[j] = phi;
+      for (const auto& [j, phi] : result.discrepancy) phi_[j] = Discrepancy{phi, clock()};
     } catch (const std::invalid_argument& e) {
       NODELET_ERROR("map integration failed, the team map stays: %s", e.what());
       return;
@@ -443,6 +444,15 @@ class ConsensusNodelet : public nodelet::Nodelet {
                  moves ? "following the own row" : "nowhere to go, looking around", poses.size());
   }
 
+  /// A subscriber that (re)connects holds no copy of our map: a robot that joined or
+  /// restarted, or one whose link came back after a cut (roam_peer_sync re-registered
+  /// us on its master). The next map is full, so it need not wait up to
+  /// ~map_full_period messages for one (it refuses deltas after a gap).
+  void onMapSubscriber(const ros::SingleSubscriberPublisher& peer) {
+    NODELET_INFO("%s subscribed to our map: the next one is full", peer.getSubscriberName().c_str());
+    sender_->restart();
+  }
+
   void onFollowerStatus(const roam::FollowerStatusConstPtr& status) {
     if (!last_path_stamp_ || status->path_stamp != *last_path_stamp_) return;
     if (status->state == roam::FollowerStatus::REACHED || status->state == roam::FollowerStatus::BLOCKED) {
@@ -467,12 +477,14 @@ class ConsensusNodelet : public nodelet::Nodelet {
       kv.value = value;
       status.values.push_back(kv);
     };
-    // phi of (6.2): A_ij sum |h^j - h^i|^2 per neighbour at its last integration, and their sum.
+    // phi of (6.2): A_ij sum |h^j - h^i|^2 per neighbour at the last integration of its
+    // map, when that was (a link that is down leaves it as it was), and their sum.
     double phi_map = 0.0;
     for (size_t j = 0; j < phi_.size(); ++j) {
       if (!phi_[j]) continue;
-      add("phi_" + options_.robots[j], std::to_string(*phi_[j]));
-      phi_map += *phi_[j];
+      add("phi_" + options_.robots[j], std::to_string(phi_[j]->phi));
+      add("phi_" + options_.robots[j] + " stamp", std::to_string(phi_[j]->at));
+      phi_map += phi_[j]->phi;
     }
     add("phi_map", std::to_string(phi_map));
     add("aligned", aligned_ ? "true" : "false");
@@ -523,7 +535,11 @@ class ConsensusNodelet : public nodelet::Nodelet {
   std::string team_map_name_;
   uint64_t team_map_version_ = 0;
   std::vector<std::optional<Eigen::Isometry3d>> team_poses_;  ///< last known, team order
-  std::vector<std::optional<double>> phi_;                    ///< per neighbour, last integration
+  struct Discrepancy {
+    double phi;
+    double at;  ///< [s] wall time of the integration
+  };
+  std::vector<std::optional<Discrepancy>> phi_;  ///< per neighbour, at the last integration of its map
   OccupancyGrid2D grid_;                                      ///< the round's projected team map
   bool mount_known_ = false;
   bool plan_finished_ = true;  ///< not started counts as finished: ready for the first round

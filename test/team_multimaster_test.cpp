@@ -1,0 +1,110 @@
+// A team on a multi-master network, as issue 9 asks, through the user's own command:
+//   scripts/team --multimaster --netns --robots 3 --cut-link robot1:robot2:30:30
+//                --kill-robot robot3:70 --seconds 130
+// three robots, each with its own roscore in its own network namespace and roam_peer_sync
+// between them. The link robot1 - robot2 is down from 30 s to 60 s (nftables drops every
+// packet between their hosts), robot3 is killed (SIGKILL to all its processes) at 70 s.
+// Checked from the script's output: no node of robot1 or robot2 died; both kept driving
+// during the cut (exploration continues on both sides) and both entered a new planning
+// round during it (the ledger does not deadlock); after the link returned, phi between
+// them (6.2) fell below its value before the cut within 60 s, on both; after robot3's
+// death both entered new rounds (robot3 is dropped after the ledger's silence timeout).
+// Needs root (network namespaces): skipped otherwise.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <regex>
+#include <string>
+#include <vector>
+
+#include "child_process.h"
+
+namespace {
+
+constexpr double kCutStart = 30.0, kCutEnd = 60.0, kKillTime = 70.0, kSeconds = 130.0;
+constexpr double kSilenceTimeout = 5.0;  // config/team_sim.yaml
+constexpr double kAgreementWithin = 60.0;
+
+/// One progress line of explore_monitor.py: "t = 40 s  robot1 ground coverage ... driven 6.4 m ... round 3".
+struct Progress {
+  double t;
+  double driven;
+  int round;
+};
+
+struct TeamRun {
+  std::map<std::string, std::vector<Progress>> progress;       // per robot, in time order
+  std::map<std::string, std::map<std::string, std::string>> results;  // per robot: "key: value" lines
+  std::string output;
+};
+
+TeamRun parse(const std::string& path) {
+  TeamRun run;
+  std::ifstream in(path);
+  const std::regex progress(R"(^t = +([0-9.]+) s  (robot[0-9]) ground coverage .* driven +([0-9.]+) m .* round ([0-9]+)$)");
+  const std::regex result(R"(^(robot[0-9]) ([a-z_0-9]+): (\S+)$)");
+  std::string line;
+  std::smatch m;
+  while (std::getline(in, line)) {
+    run.output += line + "\n";
+    if (std::regex_match(line, m, progress))
+      run.progress[m[2]].push_back({std::stod(m[1]), std::stod(m[3]), std::stoi(m[4])});
+    else if (std::regex_match(line, m, result))
+      run.results[m[1]][m[2]] = m[3];
+  }
+  return run;
+}
+
+/// The last progress line at or before t, and the first at or after t.
+const Progress& lastBefore(const std::vector<Progress>& p, double t) {
+  const Progress* found = &p.front();
+  for (const Progress& x : p)
+    if (x.t <= t) found = &x;
+  return *found;
+}
+const Progress& firstAfter(const std::vector<Progress>& p, double t) {
+  for (const Progress& x : p)
+    if (x.t >= t) return x;
+  return p.back();
+}
+
+TEST(TeamMultimaster, SurvivesALinkCutAndAKilledRobot) {
+  if (geteuid() != 0) GTEST_SKIP() << "scripts/team --netns needs root (network namespaces, nftables)";
+  const std::string out = std::string(ROAM_TEST_OUTPUT_DIR) + "/team_multimaster_output.txt";
+  const std::string command = "bash " ROAM_REPOSITORY_DIR "/scripts/team --multimaster --netns --no-setup --robots 3"
+                              " --cut-link robot1:robot2:30:30 --kill-robot robot3:70 --seconds 130 > " + out + " 2>&1";
+  roam::test::ChildProcess team({"bash", "-c", command});
+  const std::optional<int> status = team.wait(kSeconds + 300.0);
+  TeamRun run = parse(out);
+  ASSERT_TRUE(status.has_value()) << "scripts/team did not end within " << kSeconds + 300.0 << " s:\n" << run.output;
+  ASSERT_EQ(*status, 0) << run.output;
+
+  for (const std::string id : {"robot1", "robot2"}) {
+    const std::string peer = id == std::string("robot1") ? "robot2" : "robot1";
+    SCOPED_TRACE(id);
+    const std::vector<Progress>& p = run.progress[id];
+    ASSERT_GE(p.size(), 10u) << run.output;
+    auto& r = run.results[id];
+    EXPECT_EQ(r["nodes_died"], "0") << run.output;
+
+    const Progress& before_cut = lastBefore(p, kCutStart);
+    const Progress& after_cut = firstAfter(p, kCutEnd);
+    EXPECT_GT(after_cut.driven - before_cut.driven, 1.0) << "stopped exploring while the link was down\n" << run.output;
+    EXPECT_GT(after_cut.round, before_cut.round) << "no new planning round while the link was down\n" << run.output;
+
+    ASSERT_TRUE(r.count("link_restore_to_agreement_s")) << run.output;
+    const double agreement = std::stod(r["link_restore_to_agreement_s"]);
+    EXPECT_TRUE(std::isfinite(agreement) && agreement <= kAgreementWithin)
+        << "phi_" << peer << " not below " << r["phi_" + peer + "_before_cut"] << " within " << kAgreementWithin
+        << " s of the link's return\n" << run.output;
+
+    const Progress& after_kill = firstAfter(p, kKillTime + 2 * kSilenceTimeout);
+    EXPECT_GT(std::stoi(r["round"]), after_kill.round) << "no new planning round after robot3 was killed\n" << run.output;
+  }
+  EXPECT_EQ(run.results.count("robot3"), 0u) << "robot3 was killed, yet reported results\n" << run.output;
+}
+
+}  // namespace
