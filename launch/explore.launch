@@ -14,6 +14,7 @@
   <arg name="robot_id" default="robot1" doc="robot namespace; frames robot_id/odom, robot_id/base_link, robot_id/camera"/>
   <arg name="classes" default="$(find roam)/config/classes_office.yaml" doc="class palette YAML"/>
   <arg name="mapping" default="true" doc="include launch/mapping.launch (false: the caller does, with its camera's topics)"/>
+  <arg name="map_file" default="" doc="with mapping: the map persists in this file (mapping.launch's map_file)"/>
   <arg name="world_frame" default="world" doc="map frame"/>
   <arg name="objective" default="ssmi" doc="the planner's: 'ssmi', 'fsmi' or 'frontier'"/>
   <arg name="optimize_viewpoints" default="false" doc="refine the planner's path by gradient ascent on SE(3) (roam/ViewpointOptimizer)"/>
@@ -35,6 +36,7 @@
     <arg name="robot_id" value="$(arg robot_id)"/>
     <arg name="classes" value="$(arg classes)"/>
     <arg name="world_frame" value="$(arg world_frame)"/>
+    <arg name="map_file" value="$(arg map_file)"/>
   </include>
 
   <group ns="$(arg robot_id)">

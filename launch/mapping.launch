@@ -12,6 +12,9 @@
   <arg name="classes" default="$(find roam)/config/classes_office.yaml" doc="class palette YAML"/>
   <arg name="world_frame" default="world" doc="map frame"/>
   <arg name="use_rgb" default="false" doc="colour the cloud and the map from rgb_topic"/>
+  <arg name="map_file" default=""
+       doc="persist the map here (.ot): resume from it on start, autosave every autosave_period s, save on shutdown"/>
+  <arg name="autosave_period" default="10.0" doc="[s] with map_file"/>
 
   <group ns="$(arg robot_id)">
     <!-- Defaults of both nodelets: sections semantic_cloud/ and semantic_mapping/. -->
@@ -34,6 +37,10 @@
       <rosparam file="$(arg classes)" command="load"/>
       <param name="robot_id" value="$(arg robot_id)"/>
       <param name="world_frame" value="$(arg world_frame)"/>
+      <param if="$(eval map_file != '')" name="map_file" value="$(arg map_file)"/>
+      <param if="$(eval map_file != '')" name="load_on_start" value="true"/>
+      <param if="$(eval map_file != '')" name="save_on_shutdown" value="true"/>
+      <param if="$(eval map_file != '')" name="autosave_period" value="$(arg autosave_period)"/>
     </node>
   </group>
 </launch>

@@ -19,6 +19,7 @@
   <arg name="topology"/>
   <arg name="mode"/>
   <arg name="team_file" default="" doc="a team file: this robot is on its own master and peer sync runs beside it"/>
+  <arg name="map_dir" default="" doc="keep the robot's map in map_dir/robot_id_map.ot: a restarted robot resumes from it"/>
 
   <include file="$(find roam)/launch/sim_robot.launch">
     <arg name="robot_id" value="$(arg robot_id)"/>
@@ -40,6 +41,7 @@
     <arg name="team_config" value="$(arg team_config)"/>
     <arg name="team_robots" value="$(arg robots)"/>
     <arg name="team_file" value="$(arg team_file)"/>
+    <arg name="map_file" value="$(eval map_dir + '/' + robot_id + '_map.ot' if map_dir else '')"/>
     <arg name="team_topology" value="$(arg topology)"/>
     <arg name="team_mode" value="$(arg mode)"/>
   </include>

@@ -20,10 +20,13 @@ and with --cut-link PEER:START:DURATION (the link to PEER is down from START for
     phi_<PEER>_after_restore: Q    at the first integration of PEER's map after the link is back
     link_restore_to_agreement_s: T from the link's return to the first integration with phi
                                    to PEER below P (nan: not within the run)
+With --csv the values of every progress line also go to a CSV file, a row per robot.
 Exits 1 when some robot's metrics never arrived.
 """
 import argparse
+import fcntl
 import math
+import os
 import sys
 import time
 
@@ -75,6 +78,21 @@ class LinkCutWatch:
         return [f"{prefix}phi_{self.peer}_before_cut: {value(self.before):.6g}",
                 f"{prefix}phi_{self.peer}_after_restore: {value(self.first_after):.6g}",
                 f"{prefix}link_restore_to_agreement_s: {value(self.agreement_after):.1f}"]
+
+
+CSV_COLUMNS = ("t_s,robot,ground_coverage,volume_coverage,normalised_entropy,distance_m,phi_map,"
+               "bytes_sent_per_s,bytes_per_s_map,bytes_per_s_plan,bytes_per_s_ledger,bytes_per_s_pose,round")
+
+
+def append_csv(path, rows):
+    """Appends rows (lists of values) to the CSV at path, with the header when it is new.
+    Under an exclusive lock: the monitors of a multi-master team write one file."""
+    with open(path, "a") as f:
+        fcntl.flock(f, fcntl.LOCK_EX)
+        if os.fstat(f.fileno()).st_size == 0:
+            f.write(CSV_COLUMNS + "\n")
+        for row in rows:
+            f.write(",".join(str(v) for v in row) + "\n")
 
 
 class Monitor:
@@ -129,6 +147,17 @@ class Monitor:
                      f"round {self.stats.get('round', '?')}")
         return text
 
+    def csv_row(self, elapsed):
+        m = self.metrics
+        nan = float("nan")
+        row = [f"{elapsed:.1f}", self.robot_id]
+        row += [f"{m.ground_coverage:.4f}", f"{m.volume_coverage:.4f}", f"{m.normalised_entropy:.4f}"] if m else [nan] * 3
+        row.append(f"{self.distance:.2f}")
+        row += [self.stat(k) for k in ("phi_map", "bytes_sent_per_s", "bytes_sent_per_s map", "bytes_sent_per_s plan",
+                                        "bytes_sent_per_s ledger", "bytes_sent_per_s pose")]
+        row.append(self.stats.get("round", nan))
+        return row
+
     def results(self, prefix):
         m = self.metrics
         lines = [f"{prefix}coverage: {m.ground_coverage:.4f}", f"{prefix}distance_m: {self.distance:.2f}",
@@ -159,6 +188,7 @@ def main():
                         help="prefix the lines with the robot id even for one robot (one monitor per master)")
     parser.add_argument("--start-time", type=float,
                         help="time zero as seconds since the epoch (monitors of several masters share it)")
+    parser.add_argument("--csv", help=f"append a row per robot to this CSV at every progress line and at the end ({CSV_COLUMNS})")
     parser.add_argument("--cut-link", metavar="PEER:START:DURATION",
                         help="the link to PEER is down from START s for DURATION s: measure phi to PEER around it")
     args = parser.parse_args(rospy.myargv()[1:])
@@ -185,10 +215,15 @@ def main():
         if elapsed >= next_line:
             for m in monitors:
                 say(m.line(elapsed, prefix[m.robot_id]))
+            if args.csv:
+                append_csv(args.csv, [m.csv_row(elapsed) for m in monitors])
             next_line += args.every
         time.sleep(0.2)
+    end = clock()
     for m in monitors:
-        say(m.line(clock(), prefix[m.robot_id]))
+        say(m.line(end, prefix[m.robot_id]))
+    if args.csv:
+        append_csv(args.csv, [m.csv_row(end) for m in monitors])
     missing = [m.robot_id for m in monitors if m.metrics is None]
     if missing:
         print(f"explore: no ground-truth metrics arrived for {', '.join(missing)}", file=sys.stderr)

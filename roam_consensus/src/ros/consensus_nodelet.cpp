@@ -19,6 +19,7 @@
 #include <roam/FollowerStatus.h>
 #include <roam/LedgerMessage.h>
 #include <roam/RobotPoseMessage.h>
+#include <roam/SaveMap.h>
 #include <roam/SemanticOctomap.h>
 #include <roam/TeamPlanMessage.h>
 #include <ros/ros.h>
@@ -45,6 +46,7 @@
 #include "roam_consensus/viewpoint_gradient.h"
 #include "semantic_octomap/grid_projection.h"
 #include "semantic_octomap/map_codec.h"
+#include "semantic_octomap/map_file.h"
 #include "semantic_octomap/ros/mapping_params.h"
 #include "semantic_octomap/ros/param_checks.h"
 #include "semantic_octomap/ros/reason_throttle.h"
@@ -126,6 +128,7 @@ class ConsensusNodelet : public nodelet::Nodelet {
     stats_pub_ = nh.advertise<diagnostic_msgs::DiagnosticArray>("consensus_stats", 1, true);
     subscribeNeighbours(nh, graph);
     status_sub_ = nh.subscribe("follower_status", 5, &ConsensusNodelet::onFollowerStatus, this);
+    save_team_map_srv_ = getPrivateNodeHandle().advertiseService("save_team_map", &ConsensusNodelet::onSaveTeamMap, this);
     aligned_ = !options_.wait_for_alignment;
     if (options_.wait_for_alignment) {
       alignment_sub_ = nh.subscribe(options_.alignment_topic, 1, &ConsensusNodelet::onAligned, this);
@@ -292,6 +295,7 @@ class ConsensusNodelet : public nodelet::Nodelet {
       const MapIntegration result = own->read([&](const SemanticOcTree& tree) {
         MapIntegration r = consensus_->integrate(tree, fresh);
         team_map_->write([&](SemanticOcTree& team) { consensus_->teamMap(tree, team); });
+        ++team_map_writes_;
         return r;
       });
       integrate_ms_ = (ros::WallTime::now() - start).toSec() * 1e3;
@@ -381,8 +385,7 @@ class ConsensusNodelet : public nodelet::Nodelet {
       poses.push_back(p ? *p : *team_poses_[options_.self]);  // an unheard robot's row starts at ours
     const ros::WallTime start = ros::WallTime::now();
     const TeamPlan initial = team_map_->read([&](const SemanticOcTree& team) {
-      grid_ = trail_->applyTo(projectToGrid(team, projection_));
-      if (options_.plan.iterations > 0) optimizer_->prepare(team, grid_);
+      prepareOn(team);
       return frontierTeamPlan(team, grid_, poses, pattern_, exploration_.exploration, options_.horizon,
                               options_.frontier_separation);
     });
@@ -394,14 +397,26 @@ class ConsensusNodelet : public nodelet::Nodelet {
     if (planner_->finished()) finishRound();
   }
 
+  /// The round's grid (the projected team map plus the ground the team drove over) and
+  /// the viewpoint objective on it, prepared on the team map as it is now.
+  void prepareOn(const SemanticOcTree& team) {
+    grid_ = trail_->applyTo(projectToGrid(team, projection_));
+    if (options_.plan.iterations > 0) optimizer_->prepare(team, grid_);
+    prepared_at_write_ = team_map_writes_;
+  }
+
   /// Alg. 7 lines 3-19, one iteration per period; each plan goes out (line 20).
   void onPlanIteration(const ros::WallTimerEvent&) {
     // A round that alignment was lost in (~realign) waits, its plans unsent.
     if (!ledger_->planning() || !aligned_) return;
     if (!planner_->finished()) {
-      // The prepared step may read the tree (Exp-3D casts its rays through it).
-      const PlanIteration it =
-          team_map_->read([&](const SemanticOcTree&) { return planner_->iterate(viewpointGradient(*optimizer_)); });
+      const PlanIteration it = team_map_->read([&](const SemanticOcTree& team) {
+        // The prepared objective holds pointers into the team map (PlanarSemanticMap;
+        // Exp-3D casts its rays through the tree): after an integration rewrote the
+        // map, during the k_p iterations of a round, they would point at freed nodes.
+        if (prepared_at_write_ != team_map_writes_) prepareOn(team);
+        return planner_->iterate(viewpointGradient(*optimizer_));
+      });
       plan_disagreement_ = it.disagreement;
       publishPlan();
     }
@@ -442,6 +457,27 @@ class ConsensusNodelet : public nodelet::Nodelet {
     path_pub_.publish(path);
     NODELET_INFO("round %llu done: %s with %zu poses", static_cast<unsigned long long>(planner_->round()),
                  moves ? "following the own row" : "nowhere to go, looking around", poses.size());
+  }
+
+  /// ~save_team_map: the team map (.ot, written atomically), as the mapper's save_map
+  /// writes the robot's own.
+  bool onSaveTeamMap(roam::SaveMap::Request& req, roam::SaveMap::Response& res) {
+    try {
+      size_t leaves = 0;
+      const std::string bytes = team_map_->read([&](const SemanticOcTree& team) {
+        leaves = team.getNumLeafNodes();
+        return mapFileBytes(team);
+      });
+      writeFileAtomically(req.path, bytes);
+      res.success = true;
+      res.message = "saved " + std::to_string(leaves) + " leaves of the team map to '" + req.path + "'";
+      NODELET_INFO("save_team_map: %s", res.message.c_str());
+    } catch (const std::runtime_error& e) {
+      res.success = false;
+      res.message = e.what();
+      NODELET_ERROR("save_team_map: %s", res.message.c_str());
+    }
+    return true;
   }
 
   /// A subscriber that (re)connects holds no copy of our map: a robot that joined or
@@ -559,6 +595,9 @@ class ConsensusNodelet : public nodelet::Nodelet {
   ros::Publisher map_pub_, plan_pub_, ledger_pub_, pose_pub_, team_map_pub_, path_pub_, stats_pub_;
   std::vector<ros::Subscriber> peer_subs_;
   ros::Subscriber status_sub_, alignment_sub_;
+  ros::ServiceServer save_team_map_srv_;
+  uint64_t team_map_writes_ = 0;    ///< integrations written into the team map
+  uint64_t prepared_at_write_ = 0;  ///< team_map_writes_ when optimizer_ and grid_ were prepared
   ros::WallTimer map_publish_timer_, map_integrate_timer_, ledger_timer_, iteration_timer_, stats_timer_;
 };
 

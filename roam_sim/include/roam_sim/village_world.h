@@ -15,6 +15,8 @@ struct VillageOptions {
 
 /// A procedural outdoor village of size_m x size_m (size_m >= 40), deterministic in
 /// (seed, size_m, options), labelled with the classes of config/classes_village.yaml.
+/// Throws std::runtime_error when not every kind of object finds room: at 40 m seed 0
+/// does (seed 1 does not); 45, 50 and 60 m had room for both.
 ///
 /// Frame: x, y in [-size_m/2, size_m/2], ground surface at z = 0 (a 0.4 m slab of
 /// asphalt / dirt road / grass below it), free air up to z = 12 m.
