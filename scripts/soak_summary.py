@@ -80,6 +80,7 @@ def main():
         for path in glob.glob(os.path.join(d, "logs", robot_logs + "_*.log")):
             with open(path, errors="replace") as f:
                 for line in f:
+                    line = re.sub(r"\x1b\[[0-9;]*m", "", line)  # the terminal colours of rosconsole
                     match = re.search(r"\[(ERROR|FATAL)\] \[[0-9.]+\]: (.*)", line)
                     if match:
                         counts[f"{match.group(1)} {re.sub(r'[0-9.]+', '#', match.group(2))[:100]}"] += 1
