@@ -31,6 +31,9 @@
   <arg name="tag_z" default="0.0"/>
   <arg name="tag_yaw" default="0.0" doc="[rad] direction the printed face looks in"/>
   <arg name="num_detections" default="10" doc="consistent sightings averaged"/>
+  <arg name="align" default="true"
+       doc="false: world -> robot_id/odom comes from elsewhere (a simulator, motion capture): no aligner, no waiting for it"/>
+  <arg name="map_file" default="" doc="the map persists here (.ot): resumed on start, autosaved, saved on shutdown"/>
 
   <include file="$(find roam)/launch/mapping.launch">
     <arg name="robot_id" value="$(arg robot_id)"/>
@@ -39,6 +42,7 @@
     <arg name="labels_topic" value="$(arg labels_topic)"/>
     <arg name="camera_info_topic" value="$(arg depth_info_topic)"/>
     <arg name="camera_frame" value="$(arg camera_frame)"/>
+    <arg name="map_file" value="$(arg map_file)"/>
   </include>
   <include file="$(find roam)/launch/explore.launch">
     <arg name="robot_id" value="$(arg robot_id)"/>
@@ -47,7 +51,7 @@
     <arg name="team_file" value="$(arg team_file)"/>
     <arg name="team_topology" value="$(arg team_topology)"/>
     <arg name="team_mode" value="$(arg team_mode)"/>
-    <arg name="wait_for_alignment" value="true"/>
+    <arg name="wait_for_alignment" value="$(arg align)"/>
   </include>
   <group ns="$(arg robot_id)">
     <!-- After explore.launch, so the platform's radii and speeds replace its defaults. -->
@@ -64,7 +68,7 @@
     <arg name="robot_id" value="$(arg robot_id)"/>
     <arg name="team_file" value="$(arg team_file)"/>
   </include>
-  <include file="$(find roam)/launch/april_tag_aligner.launch">
+  <include if="$(arg align)" file="$(find roam)/launch/april_tag_aligner.launch">
     <arg name="robot_id" value="$(arg robot_id)"/>
     <arg name="manager" value="mapping_manager"/>
     <arg name="image_topic" value="$(arg rgb_topic)"/>

@@ -19,8 +19,11 @@
   <arg name="topology"/>
   <arg name="mode"/>
   <arg name="team_file" default="" doc="a team file: this robot is on its own master and peer sync runs beside it"/>
+  <arg name="stack" default="sim"
+       doc="'sim': mapping, roam/Consensus, roam/PathFollower (explore.launch), peer sync with team_file; 'robot': launch/robot.launch (the real robot's stack, platform jackal, needs team_file) with the simulator as its drivers"/>
   <arg name="map_dir" default="" doc="keep the robot's map in map_dir/robot_id_map.ot: a restarted robot resumes from it"/>
 
+  <arg name="robot_stack" default="$(eval stack == 'robot')" doc="derived"/>
   <include file="$(find roam)/launch/sim_robot.launch">
     <arg name="robot_id" value="$(arg robot_id)"/>
     <arg name="world" value="$(arg world)"/>
@@ -32,8 +35,14 @@
     <arg name="start_x" value="$(arg start_x)"/>
     <arg name="start_y" value="$(arg start_y)"/>
     <arg name="start_yaw" value="$(arg start_yaw)"/>
+    <!-- With robot.launch, its camera mount (config/jackal.yaml's) is published by it;
+         the simulated camera sits there. -->
+    <arg if="$(arg robot_stack)" name="publish_camera_mount" value="false"/>
+    <arg if="$(arg robot_stack)" name="camera_x" value="0.18"/>
+    <arg if="$(arg robot_stack)" name="camera_z" value="0.30"/>
+    <arg if="$(arg robot_stack)" name="camera_pitch" value="0.1"/>
   </include>
-  <include file="$(find roam)/launch/explore.launch">
+  <include unless="$(arg robot_stack)" file="$(find roam)/launch/explore.launch">
     <arg name="robot_id" value="$(arg robot_id)"/>
     <arg name="classes" value="$(eval find('roam') + '/config/classes_' + ('village' if arg('world') == 'village' else 'office') + '.yaml')"/>
     <arg name="robot_radius" value="$(arg robot_radius)"/>
@@ -45,7 +54,19 @@
     <arg name="team_topology" value="$(arg topology)"/>
     <arg name="team_mode" value="$(arg mode)"/>
   </include>
-  <include if="$(eval team_file != '')" file="$(find roam)/launch/peer_sync.launch">
+  <include if="$(arg robot_stack)" file="$(find roam)/launch/robot.launch">
+    <arg name="robot_id" value="$(arg robot_id)"/>
+    <arg name="team_file" value="$(arg team_file)"/>
+    <arg name="platform" value="jackal"/>
+    <arg name="classes" value="$(eval find('roam') + '/config/classes_' + ('village' if arg('world') == 'village' else 'office') + '.yaml')"/>
+    <arg name="team_config" value="$(arg team_config)"/>
+    <arg name="team_topology" value="$(arg topology)"/>
+    <arg name="team_mode" value="$(arg mode)"/>
+    <arg name="camera_frame" value="$(arg robot_id)/camera"/>
+    <arg name="align" value="false"/>
+    <arg name="map_file" value="$(eval map_dir + '/' + robot_id + '_map.ot' if map_dir else '')"/>
+  </include>
+  <include if="$(eval team_file != '' and stack != 'robot')" file="$(find roam)/launch/peer_sync.launch">
     <arg name="robot_id" value="$(arg robot_id)"/>
     <arg name="team_file" value="$(arg team_file)"/>
   </include>

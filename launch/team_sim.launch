@@ -18,6 +18,8 @@
   <arg name="footprint_radius" default="0.3" doc="[m] the simulated base (Jackal class)"/>
   <arg name="robot_radius" default="0.45" doc="[m] how far paths keep from obstacles"/>
   <arg name="only" default="" doc="start just this robot (a multi-master team: scripts/team --multimaster runs one per master)"/>
+  <arg name="stack" default="sim"
+       doc="'robot': each robot runs launch/robot.launch with the simulator as its drivers (with team_file; team_member.launch)"/>
   <arg name="map_dir" default="" doc="each robot keeps its map in map_dir/robotN_map.ot and resumes from it when restarted"/>
   <arg name="team_file" default="" doc="YAML with team: [{id, master_uri}]: each robot on its own master, with roam_peer_sync"/>
   <arg name="team" default="$(eval '[' + ', '.join('robot%d' % (i + 1) for i in range(int(arg('robots')))) + ']')"
