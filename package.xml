@@ -31,6 +31,9 @@
   <depend>bzip2</depend>
   <depend>apriltag</depend>
   <depend>opencv</depend>
+  <depend>yaml-cpp</depend>
+  <!-- scripts/report.py -->
+  <exec_depend>python3-matplotlib</exec_depend>
 
   <build_depend>message_generation</build_depend>
   <exec_depend>message_runtime</exec_depend>

@@ -88,18 +88,31 @@ if(CATKIN_ENABLE_TESTING)
 endif()
 
 # --- ground truth: coverage, per-class precision / recall, entropy of a robot's map ---
-add_library(roam_sim_metrics src/ground_truth_metrics.cpp src/metrics_csv.cpp)
+# (and the world seen from above as a map is, world_top_down.h)
+add_library(roam_sim_metrics src/ground_truth_metrics.cpp src/metrics_csv.cpp src/world_top_down.cpp)
 target_include_directories(roam_sim_metrics PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(roam_sim_metrics PUBLIC roam_semantic_octomap Eigen3::Eigen)
-install(TARGETS roam_sim_metrics
+target_link_libraries(roam_sim_metrics PUBLIC roam_semantic_octomap roam_sim_worlds Eigen3::Eigen)
+
+# A saved map or a simulated world seen from above, as a PNG (the demo report):
+# rosrun roam render_topdown --map FILE.ot|--world office ... --classes PALETTE.yaml --out FILE.png
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+add_executable(render_topdown tools/render_topdown.cpp)
+target_include_directories(render_topdown PRIVATE ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(render_topdown roam_sim_metrics roam_sim_worlds ${OpenCV_LIBS})
+set_target_properties(render_topdown PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
+
+install(TARGETS roam_sim_metrics render_topdown
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
-  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_ground_truth_metrics test/test_ground_truth_metrics.cpp)
   target_include_directories(test_ground_truth_metrics PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/test)
   target_link_libraries(test_ground_truth_metrics roam_sim_metrics GTest::gtest_main)
   catkin_add_gtest(test_metrics_csv test/test_metrics_csv.cpp)
   target_link_libraries(test_metrics_csv roam_sim_metrics GTest::gtest_main)
+  catkin_add_gtest(test_world_top_down test/test_world_top_down.cpp)
+  target_link_libraries(test_world_top_down roam_sim_metrics roam_sim_worlds GTest::gtest_main)
 endif()
 
 # --- ROS: the nodelets and the scripted driver ---

@@ -4,6 +4,8 @@ find_package(Eigen3 REQUIRED)
 find_package(BZip2 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
+# Palette files for command-line tools (class_palette_file.h); nodelets read ROS parameters.
+find_package(yaml-cpp REQUIRED)
 
 add_library(roam_semantic_octomap
   src/class_palette.cpp
@@ -22,10 +24,12 @@ add_library(roam_semantic_octomap
   src/occupied_cells.cpp
   src/shared_semantic_map.cpp
   src/map_file.cpp
+  src/class_palette_file.cpp
+  src/top_down_class_image.cpp
 )
 target_include_directories(roam_semantic_octomap PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}/include ${OCTOMAP_INCLUDE_DIRS})
-target_link_libraries(roam_semantic_octomap PUBLIC ${OCTOMAP_LIBRARIES} PRIVATE PkgConfig::ZSTD BZip2::BZip2)
+target_link_libraries(roam_semantic_octomap PUBLIC ${OCTOMAP_LIBRARIES} PRIVATE PkgConfig::ZSTD BZip2::BZip2 ${YAML_CPP_LIBRARIES})
 
 # Analytic labelled-box scenes rendered by a pinhole camera (ROS-free), shared by the
 # benchmark, the bag generator and the mapping rostest (#include "tools/synthetic_scene.h").
@@ -56,10 +60,13 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_map_views test/test_map_views.cpp)
   catkin_add_gtest(test_shared_semantic_map test/test_shared_semantic_map.cpp)
   catkin_add_gtest(test_map_file test/test_map_file.cpp)
+  catkin_add_gtest(test_top_down_class_image test/test_top_down_class_image.cpp)
   foreach(t test_semantic_log_odds test_semantic_octree test_labelled_cloud_integrator test_map_codec
-            test_real_scan_vs_octree test_depth_projection test_map_views test_shared_semantic_map test_map_file)
+            test_real_scan_vs_octree test_depth_projection test_map_views test_shared_semantic_map test_map_file
+            test_top_down_class_image)
     target_link_libraries(${t} roam_semantic_octomap GTest::gtest_main)
-    target_compile_definitions(${t} PRIVATE ROAM_SHARED_DIR="${ROAM_SHARED_DIR}")
+    target_compile_definitions(${t} PRIVATE ROAM_SHARED_DIR="${ROAM_SHARED_DIR}"
+                                            ROAM_CONFIG_DIR="${ROAM_REPOSITORY_DIR}/config")
   endforeach()
 endif()
 

@@ -12,6 +12,10 @@ set_target_properties(make_mapping_bag PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CAT
 install(TARGETS make_mapping_bag RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
+  # scripts/report.py (the demo report, python3-matplotlib) on test/fixtures/report/.
+  catkin_add_gtest(roam_report_script_test report_script_test.cpp)
+  target_link_libraries(roam_report_script_test GTest::gtest_main)
+  target_compile_definitions(roam_report_script_test PRIVATE ROAM_REPOSITORY_DIR="${ROAM_REPOSITORY_DIR}")
   find_package(rostest REQUIRED)
   # launch/mapping.launch with both nodelets, fed with test/bags/mapping_room.bag.
   add_rostest_gtest(roam_mapping_test mapping.test mapping_test.cpp)
