@@ -14,6 +14,7 @@ install(TARGETS make_mapping_bag RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTIN
 if(CATKIN_ENABLE_TESTING)
   # scripts/report.py (the demo report, python3-matplotlib) on test/fixtures/report/.
   catkin_add_gtest(roam_report_script_test report_script_test.cpp)
+  target_include_directories(roam_report_script_test PRIVATE ${ROAM_REPOSITORY_DIR}/semantic_octomap/test)
   target_link_libraries(roam_report_script_test GTest::gtest_main)
   target_compile_definitions(roam_report_script_test PRIVATE ROAM_REPOSITORY_DIR="${ROAM_REPOSITORY_DIR}")
   find_package(rostest REQUIRED)

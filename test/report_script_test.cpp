@@ -4,7 +4,6 @@
 // parameters of run.json and the side-by-side images; a missing or malformed CSV exits 2.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
-#include <unistd.h>
 
 #include <cstdlib>
 #include <fstream>
@@ -12,6 +11,8 @@
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include "temp_dir_test.h"  // semantic_octomap/test
 
 namespace {
 
@@ -32,14 +33,8 @@ std::vector<std::string> split(const std::string& line) {
   return fields;
 }
 
-class ReportScriptTest : public ::testing::Test {
+class ReportScriptTest : public roam::test::TempDirTest {
  protected:
-  void SetUp() override {
-    char name[] = "/tmp/roam_report_XXXXXX";
-    ASSERT_NE(::mkdtemp(name), nullptr);
-    dir_ = name;
-  }
-  void TearDown() override { ASSERT_EQ(std::system(("rm -rf '" + dir_ + "'").c_str()), 0); }
   /// Exit status of report.py on `dir`, its output in dir_/out.txt.
   int report(const std::string& dir) const {
     const int status = std::system(("/usr/bin/python3 '" + kRepo + "/scripts/report.py' '" + dir + "' >'" + dir_ +
@@ -54,7 +49,6 @@ class ReportScriptTest : public ::testing::Test {
                               .c_str()),
               0);
   }
-  std::string dir_;
 };
 
 TEST_F(ReportScriptTest, PlotsAndReportOfTheFixture) {

@@ -31,9 +31,12 @@ namespace {
 
 const char* const kUsage =
     "usage: render_topdown (--map FILE.ot | --world office|village|FILE.bt|FILE.ot [--world-seed N]\n"
-    "                       [--world-size M] [--world-resolution M] [--class-rules FILE])\n"
+    "                       [--world-size M] [--door-width M] [--world-resolution M] [--class-rules FILE])\n"
     "                      --classes PALETTE.yaml --out FILE.png [--pixel M] [--max-height M]\n"
     "                      [--region XMIN,YMIN,XMAX,YMAX] [--scale K] [--no-legend]\n"
+    "  --world-*, --door-width  the simulator's world parameters (world_loader.h; defaults: seed 0, size 30 m\n"
+    "                   office / 100 m village, doors 0.9 m; scripts/explore and scripts/team use\n"
+    "                   --world-size 12 --door-width 2.0 for the office)\n"
     "  --pixel M        pixel edge [m] (default: the map's / world's voxel edge)\n"
     "  --max-height M   ignore voxels whose centre is higher [m] (default 2.0; the office ceiling)\n"
     "  --region ...     the area drawn [m] (default: the map's known leaves / the world's box);\n"
@@ -50,6 +53,7 @@ struct Arguments {
   roam::TopDownOptions options;
   int scale = 1;
   bool legend = true;
+  bool door_width_set = false;
 };
 
 double number(const std::string& flag, const std::string& text) {
@@ -87,6 +91,9 @@ Arguments parse(int argc, char** argv) {
       a.spec.seed = static_cast<uint32_t>(seed);
     } else if (flag == "--world-size") {
       a.spec.size = number(flag, value);
+    } else if (flag == "--door-width") {
+      a.spec.door_width = number(flag, value);
+      a.door_width_set = true;
     } else if (flag == "--world-resolution") {
       a.spec.resolution = number(flag, value);
     } else if (flag == "--class-rules") {
@@ -120,8 +127,9 @@ Arguments parse(int argc, char** argv) {
   if (a.map.empty() == a.world.empty()) throw UsageError("give exactly one of --map and --world");
   if (a.classes.empty()) throw UsageError("--classes is required");
   if (a.out.empty()) throw UsageError("--out is required");
-  if (!a.map.empty() && (a.spec.seed || a.spec.size || a.spec.resolution || !a.spec.class_rules.empty()))
-    throw UsageError("--world-* and --class-rules go with --world, not --map");
+  if (!a.map.empty() && (a.spec.seed || a.spec.size || a.spec.resolution || a.door_width_set ||
+                         !a.spec.class_rules.empty()))
+    throw UsageError("--world-*, --door-width and --class-rules go with --world, not --map");
   try {
     a.options.validate();
   } catch (const std::invalid_argument& e) {
@@ -134,7 +142,7 @@ Arguments parse(int argc, char** argv) {
 cv::Scalar bgr(const roam::Rgb& c) { return cv::Scalar(c.b, c.g, c.r); }
 
 /// The image (scaled) above a legend strip: a swatch and the name of every class of the
-/// palette, then unknown and free, wrapped to the image's width (at least 360 px).
+/// palette, then unknown and free, wrapped to the image's width (at least 240 px).
 cv::Mat compose(const roam::TopDownClassImage& image, const roam::ClassPalette& palette, int scale, bool legend) {
   const std::vector<roam::Rgb> rgb = image.colours(palette);
   cv::Mat pixels(image.height(), image.width(), CV_8UC3);
@@ -152,7 +160,7 @@ cv::Mat compose(const roam::TopDownClassImage& image, const roam::ClassPalette& 
   entries.emplace_back("free", roam::kTopDownFreeColour);
   const int font = cv::FONT_HERSHEY_SIMPLEX, swatch = 12, pad = 6, line = 20;
   const double font_scale = 0.4;
-  const int width = std::max(pixels.cols, 360);
+  const int width = std::max(pixels.cols, 240);
   // Lay out the entries once to know the strip's height.
   std::vector<cv::Point> at;
   int x = pad, y = pad;
@@ -200,6 +208,7 @@ int main(int argc, char** argv) {
       }
       roam::sim::LoadedWorld loaded = roam::sim::loadWorld(args.spec);
       source = "world " + loaded.description;
+      if (args.world == "office") source += ", doors " + std::to_string(args.spec.door_width).substr(0, 4) + " m";
       return roam::sim::renderTopDown(loaded.world, args.options);
     }();
     cv::Mat out;

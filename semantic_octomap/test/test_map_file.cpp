@@ -12,6 +12,7 @@
 
 #include "semantic_octomap/map_codec.h"
 #include "semantic_octomap/map_file.h"
+#include "temp_dir_test.h"
 #include "test_helpers.h"
 
 namespace roam {
@@ -20,14 +21,8 @@ namespace {
 std::vector<uint8_t> contents(const SemanticOcTree& tree) { return MapCodec::encode(tree, MapEncodeOptions{false, 0, false}); }
 
 /// A fresh directory under /tmp, removed with everything in it at the end.
-class MapFileTest : public ::testing::Test {
+class MapFileTest : public test::TempDirTest {
  protected:
-  void SetUp() override {
-    char name[] = "/tmp/roam_map_file_XXXXXX";
-    ASSERT_NE(::mkdtemp(name), nullptr);
-    dir_ = name;
-  }
-  void TearDown() override { ASSERT_EQ(std::system(("rm -rf '" + dir_ + "'").c_str()), 0); }
   /// The names in the directory.
   std::vector<std::string> entries() const {
     std::vector<std::string> names;
@@ -37,7 +32,6 @@ class MapFileTest : public ::testing::Test {
     if (ls) ::pclose(ls);
     return names;
   }
-  std::string dir_;
 };
 
 TEST_F(MapFileTest, SavedMapLoadsBackAndReplacesTheOldFileWhole) {

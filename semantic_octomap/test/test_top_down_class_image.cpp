@@ -2,7 +2,6 @@
 // with known classes, north up, unknown grey, free white, the height cut; palette files;
 // corrupt and other-class map files refused.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <cstdlib>
@@ -13,6 +12,7 @@
 #include "semantic_octomap/class_palette_file.h"
 #include "semantic_octomap/map_file.h"
 #include "semantic_octomap/top_down_class_image.h"
+#include "temp_dir_test.h"
 #include "test_helpers.h"
 
 namespace roam {
@@ -126,15 +126,9 @@ TEST(TopDownClassImage, ClassMissingFromThePaletteIsAnError) {
   EXPECT_THROW(renderTopDown(*tree, region(1.0, 0.0, 0.8, 0.8)), std::invalid_argument);
 }
 
-/// A fresh directory under /tmp, removed at the end.
-class TopDownFileTest : public ::testing::Test {
+/// Files in a fresh directory under /tmp, removed at the end.
+class TopDownFileTest : public test::TempDirTest {
  protected:
-  void SetUp() override {
-    char name[] = "/tmp/roam_top_down_XXXXXX";
-    ASSERT_NE(::mkdtemp(name), nullptr);
-    dir_ = name;
-  }
-  void TearDown() override { ASSERT_EQ(std::system(("rm -rf '" + dir_ + "'").c_str()), 0); }
   void write(const std::string& name, const std::string& text) const { std::ofstream(dir_ + "/" + name) << text; }
   /// The message of the std::runtime_error `f` throws ("" if none).
   template <typename F>
@@ -146,7 +140,6 @@ class TopDownFileTest : public ::testing::Test {
     }
     return "";
   }
-  std::string dir_;
 };
 
 TEST_F(TopDownFileTest, SavedMapRendersAsTheTree) {
