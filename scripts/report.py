@@ -136,14 +136,19 @@ def plot_all(robots, out_dir):
 
     def lines(name, title, xcol, xlabel, ycols, ylabel, log=False):
         fig, ax = plt.subplots(figsize=(7, 4.5))
+        points = 0
         for robot, rows in robots.items():
             for ycol, style, label in ycols:
                 x, y = series(rows, xcol), series(rows, ycol)
                 if log:  # log axis: no zero or negative values
                     y = [v if v > 0 else math.nan for v in y]
+                points += sum(1 for a, b in zip(x, y) if not math.isnan(a) and not math.isnan(b))
                 ax.plot(x, y, style, color=colours[robot], marker=".", markersize=4,
                         label=f"{robot} {label}".strip())
-        if log:
+        if points == 0:  # e.g. phi of a robot alone: nan or 0 throughout
+            ax.text(0.5, 0.5, "no values to plot" + (" (none > 0)" if log else ""), transform=ax.transAxes,
+                    ha="center", va="center", color="grey")
+        elif log:
             ax.set_yscale("log")
         ax.set_title(title)
         ax.set_xlabel(xlabel)
