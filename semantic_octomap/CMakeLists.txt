@@ -22,6 +22,7 @@ add_library(roam_semantic_octomap
   src/occupied_cells.cpp
   src/shared_semantic_map.cpp
   src/map_file.cpp
+  src/input_counters.cpp
 )
 target_include_directories(roam_semantic_octomap PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}/include ${OCTOMAP_INCLUDE_DIRS})
@@ -56,8 +57,10 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_map_views test/test_map_views.cpp)
   catkin_add_gtest(test_shared_semantic_map test/test_shared_semantic_map.cpp)
   catkin_add_gtest(test_map_file test/test_map_file.cpp)
+  catkin_add_gtest(test_input_counters test/test_input_counters.cpp)
   foreach(t test_semantic_log_odds test_semantic_octree test_labelled_cloud_integrator test_map_codec
-            test_real_scan_vs_octree test_depth_projection test_map_views test_shared_semantic_map test_map_file)
+            test_real_scan_vs_octree test_depth_projection test_map_views test_shared_semantic_map test_map_file
+            test_input_counters)
     target_link_libraries(${t} roam_semantic_octomap GTest::gtest_main)
     target_compile_definitions(${t} PRIVATE ROAM_SHARED_DIR="${ROAM_SHARED_DIR}")
   endforeach()
@@ -69,6 +72,7 @@ add_library(roam_semantic_octomap_ros
   src/ros/mapping_params.cpp
   src/ros/semantic_map_source.cpp
   src/ros/param_checks.cpp
+  src/ros/input_diagnostics.cpp
 )
 target_include_directories(roam_semantic_octomap_ros PUBLIC ${catkin_INCLUDE_DIRS})
 target_link_libraries(roam_semantic_octomap_ros PUBLIC roam_semantic_octomap ${catkin_LIBRARIES})
