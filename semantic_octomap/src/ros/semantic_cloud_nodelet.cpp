@@ -17,7 +17,8 @@
 
 #include "semantic_octomap/depth_projection.h"
 #include "semantic_octomap/ros/cloud_conversion.h"
-#include "semantic_octomap/ros/reason_throttle.h"
+#include "semantic_octomap/ros/input_diagnostics.h"
+#include "semantic_octomap/ros/param_checks.h"
 
 namespace roam {
 
@@ -49,6 +50,7 @@ class SemanticCloudNodelet : public nodelet::Nodelet {
       throw;
     }
 
+    diagnostics_ = std::make_unique<InputDiagnostics>(nh, "roam/SemanticCloud", namespaceRobotId(nh));
     cloud_pub_ = nh.advertise<sensor_msgs::PointCloud2>("semantic_cloud", 5);
     depth_sub_.subscribe(nh, "depth/image", queue_size);
     labels_sub_.subscribe(nh, "labels/image", queue_size);
@@ -94,8 +96,9 @@ class SemanticCloudNodelet : public nodelet::Nodelet {
       std_msgs::Header header = depth->header;
       if (!camera_frame_.empty()) header.frame_id = camera_frame_;
       cloud_pub_.publish(toPointCloud2(cloud, header));
+      diagnostics_->accepted("images");
     } catch (const std::invalid_argument& e) {
-      if (log_throttle_.shouldLog(e.what()))
+      if (diagnostics_->dropped("images", e.what()))
         NODELET_ERROR("images at t = %.3f dropped: %s (depth '%s' %ux%u, labels '%s' %ux%u)",
                       depth->header.stamp.toSec(), e.what(), depth->encoding.c_str(), depth->width, depth->height,
                       labels->encoding.c_str(), labels->width, labels->height);
@@ -103,7 +106,7 @@ class SemanticCloudNodelet : public nodelet::Nodelet {
   }
 
   DepthProjectionOptions options_;
-  ReasonThrottle log_throttle_;
+  std::unique_ptr<InputDiagnostics> diagnostics_;
   std::string camera_frame_;
   ros::Publisher cloud_pub_;
   message_filters::Subscriber<Image> depth_sub_, labels_sub_, rgb_sub_;

@@ -7,8 +7,9 @@
 
 namespace roam {
 
-SemanticMapSource::SemanticMapSource(ros::NodeHandle nh, const std::string& topic, const SemanticOcTreeOptions& options)
-    : nh_(nh), topic_(nh.resolveName(topic)), options_(options) {
+SemanticMapSource::SemanticMapSource(ros::NodeHandle nh, const std::string& topic, const SemanticOcTreeOptions& options,
+                                     InputDiagnostics* diagnostics)
+    : nh_(nh), topic_(nh.resolveName(topic)), options_(options), diagnostics_(diagnostics) {
   options_.validate();
   lookUpShared();
   std::lock_guard<std::mutex> lock(mutex_);
@@ -52,8 +53,10 @@ void SemanticMapSource::onMap(const roam::SemanticOctomapConstPtr& msg) {
     // apply() checks everything before it changes the tree: a bad message leaves the
     // last good copy as it was.
     map_->write([&](SemanticOcTree& tree) { MapCodec::apply(decoded, tree); });
+    if (diagnostics_) diagnostics_->accepted("map");
   } catch (const std::exception& e) {
     std::lock_guard<std::mutex> lock(mutex_);
+    if (diagnostics_) diagnostics_->dropped("map", e.what());
     if (log_throttle_.shouldLog(e.what()))
       ROS_ERROR("map '%s' from '%s' dropped, the last good map stays: %s", topic_.c_str(), msg->robot_id.c_str(),
                 e.what());

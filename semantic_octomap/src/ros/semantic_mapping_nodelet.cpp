@@ -33,7 +33,7 @@
 #include "semantic_octomap/shared_semantic_map.h"
 #include "semantic_octomap/ros/cloud_conversion.h"
 #include "semantic_octomap/ros/mapping_params.h"
-#include "semantic_octomap/ros/reason_throttle.h"
+#include "semantic_octomap/ros/input_diagnostics.h"
 
 namespace roam {
 
@@ -67,6 +67,7 @@ class SemanticMappingNodelet : public nodelet::Nodelet {
     map_ = std::make_shared<SharedSemanticMap>(std::make_unique<SemanticOcTree>(params_.map));
     integrator_ = std::make_unique<LabelledCloudIntegrator>(params_.insertion);
     tf_listener_ = std::make_unique<tf2_ros::TransformListener>(tf_buffer_, nh);
+    diagnostics_ = std::make_unique<InputDiagnostics>(nh, "roam/SemanticMapping", params_.robot_id);
 
     // The map views are built only while someone listens; a new listener gets the
     // current map at the next publication even if the map has not changed.
@@ -142,8 +143,27 @@ class SemanticMappingNodelet : public nodelet::Nodelet {
       return;
     }
     std::lock_guard<std::mutex> lock(mutex_);
+    if (pending.cloud.size() == 0) {
+      // Not an error (a camera facing open space sends these), but counted: a sensor
+      // that sends only empty clouds maps nothing.
+      if (diagnostics_->dropped("semantic_cloud", "empty"))
+        NODELET_WARN("empty cloud in '%s' ignored: nothing to map", msg->header.frame_id.c_str());
+      return;
+    }
+    if (!last_stamp_.isZero() && msg->header.stamp < last_stamp_) {
+      if (ros::Time::now() >= last_stamp_) {
+        drop("stamp older than the last cloud", "cloud dropped: stamped t = %.3f, before the last cloud at t = %.3f",
+             msg->header.stamp.toSec(), last_stamp_.toSec());
+        return;
+      }
+      // The clock itself went back (a bag played in a loop, a simulator restarted):
+      // a new recording starts, which is not a late message.
+      NODELET_WARN("the clock jumped back from t = %.3f to %.3f: taking clouds from the new time on",
+                   last_stamp_.toSec(), ros::Time::now().toSec());
+      last_stamp_ = ros::Time();
+    }
     if (pending_.size() >= static_cast<size_t>(params_.queue_size)) {
-      drop("queue", "cloud dropped: %zu clouds already wait for transforms into '%s'", pending_.size(),
+      drop("queue full", "cloud dropped: %zu clouds already wait for transforms into '%s'", pending_.size(),
            params_.world_frame.c_str());
       pending_.pop_front();
     }
@@ -161,11 +181,14 @@ class SemanticMappingNodelet : public nodelet::Nodelet {
         try {
           insert(front);
         } catch (const tf2::TransformException& e) {
-          drop("tf " + header.frame_id, "cloud dropped: transform from '%s' to '%s' failed: %s",
+          drop("transform failed", "cloud dropped: transform from '%s' to '%s' failed: %s",
                header.frame_id.c_str(), params_.world_frame.c_str(), e.what());
         }
       } else if ((ros::WallTime::now() - front.arrival).toSec() >= params_.tf_timeout) {
-        drop("tf " + header.frame_id, "cloud dropped: no transform from '%s' to '%s' at t = %.3f within %.2f s: %s", header.frame_id.c_str(),
+        // A frame tf has never heard of is a wrong frame_id; a known frame without a
+        // transform at the stamp is stale (or future) tf.
+        drop(tf_buffer_._frameExists(header.frame_id) ? "no transform at its stamp" : "unknown frame",
+             "cloud dropped: no transform from '%s' to '%s' at t = %.3f within %.2f s: %s", header.frame_id.c_str(),
              params_.world_frame.c_str(), header.stamp.toSec(), params_.tf_timeout, error.c_str());
       } else {
         return;  // keep the order: later clouds wait behind this one
@@ -190,16 +213,17 @@ class SemanticMappingNodelet : public nodelet::Nodelet {
                                                      static_cast<float>(origin.z())));
     });
     const double insert_ms = (ros::WallTime::now() - start).toSec() * 1e3;
+    countSkippedPoints(report);
     if (!report.sensor_origin_valid) {
-      drop("origin", "cloud dropped: sensor origin (%.1f, %.1f, %.1f) is outside the map", origin.x(), origin.y(), origin.z());
+      drop("sensor origin outside the map", "cloud dropped: sensor origin (%.1f, %.1f, %.1f) is outside the map", origin.x(), origin.y(), origin.z());
       return;
     }
-    if (report.inserted + report.free_rays == 0) {
-      if (report.points > 0)
-        drop("no valid point", "cloud dropped: none of its %zu points in '%s' is usable (%zu non-finite, %zu out of "
-             "bounds, %zu with a class not in ~classes)", report.points, header.frame_id.c_str(), report.skipped_nonfinite,
-             report.skipped_out_of_bounds, report.skipped_unknown_class);
-      return;  // an empty cloud (nothing in range) changes nothing
+    // Clipped points cast free rays up to max_range: they change the map too.
+    if (report.inserted + report.free_rays + report.clipped == 0) {
+      drop("no usable point", "cloud dropped: none of its %zu points in '%s' is usable (%zu non-finite, %zu out of "
+           "bounds, %zu with a class not in ~classes)", report.points, header.frame_id.c_str(), report.skipped_nonfinite,
+           report.skipped_out_of_bounds, report.skipped_unknown_class);
+      return;
     }
     if (report.skipped() > 0)
       NODELET_WARN_THROTTLE(5.0, "cloud in '%s': skipped %zu non-finite, %zu out-of-bounds points and %zu with a class "
@@ -207,6 +231,8 @@ class SemanticMappingNodelet : public nodelet::Nodelet {
                             header.frame_id.c_str(), report.skipped_nonfinite, report.skipped_out_of_bounds,
                             report.skipped_unknown_class, report.points);
     ++stats_.clouds_inserted;
+    last_stamp_ = std::max(last_stamp_, header.stamp);
+    diagnostics_->accepted("semantic_cloud");
     stats_.points_skipped += report.skipped();
     stats_.last_insert_ms = insert_ms;
     total_insert_ms_ += insert_ms;
@@ -220,7 +246,16 @@ class SemanticMappingNodelet : public nodelet::Nodelet {
   template <class... Args>
   void drop(const std::string& reason, const char* format, Args... args) {
     ++stats_.clouds_dropped;
-    if (log_throttle_.shouldLog(reason)) NODELET_ERROR(format, args...);
+    if (diagnostics_->dropped("semantic_cloud", reason)) NODELET_ERROR(format, args...);
+  }
+
+  /// The points of a cloud that the integrator left out, by why (the rest is mapped).
+  void countSkippedPoints(const InsertionReport& report) {
+    const std::pair<const char*, size_t> skipped[] = {{"non-finite", report.skipped_nonfinite},
+                                                      {"out of the map's bounds", report.skipped_out_of_bounds},
+                                                      {"class not in ~classes", report.skipped_unknown_class}};
+    for (const auto& [reason, n] : skipped)
+      if (n > 0) diagnostics_->dropped("semantic_cloud points", reason, n);
   }
 
   void mapChanged() { ++stats_.map_version; }
@@ -440,7 +475,8 @@ class SemanticMappingNodelet : public nodelet::Nodelet {
   std::vector<ros::ServiceServer> services_;
   ros::WallTimer tf_timer_, publish_timer_, autosave_timer_;
   roam::MapStats stats_;
-  ReasonThrottle log_throttle_;
+  std::unique_ptr<InputDiagnostics> diagnostics_;
+  ros::Time last_stamp_;  ///< of the newest cloud inserted: older ones are late, or the clock went back
   double total_insert_ms_ = 0.0, total_latency_ms_ = 0.0;
   uint64_t published_version_ = 0;
   uint64_t saved_version_ = 0;  ///< map_version when ~map_file last held the map

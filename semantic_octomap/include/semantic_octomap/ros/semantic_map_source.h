@@ -8,6 +8,7 @@
 #include <mutex>
 #include <string>
 
+#include "semantic_octomap/ros/input_diagnostics.h"
 #include "semantic_octomap/ros/reason_throttle.h"
 #include "semantic_octomap/shared_semantic_map.h"
 
@@ -25,7 +26,10 @@ class SemanticMapSource {
  public:
   /// `topic` is resolved in `nh` (e.g. "semantic_octomap" -> "/robot1/semantic_octomap");
   /// `options` (from mapOptionsFromRos of the mapper's parameters) builds the copy.
-  SemanticMapSource(ros::NodeHandle nh, const std::string& topic, const SemanticOcTreeOptions& options);
+  /// Dropped map messages are counted in `diagnostics` (input "map") when given; it
+  /// must outlive the source.
+  SemanticMapSource(ros::NodeHandle nh, const std::string& topic, const SemanticOcTreeOptions& options,
+                    InputDiagnostics* diagnostics = nullptr);
 
   /// The map, or nullptr while none has arrived.
   std::shared_ptr<const SharedSemanticMap> map();
@@ -45,6 +49,7 @@ class SemanticMapSource {
   bool shared_ = false;
   ros::Subscriber subscriber_;
   ReasonThrottle log_throttle_{5.0};
+  InputDiagnostics* diagnostics_;
 };
 
 }  // namespace roam
