@@ -20,6 +20,7 @@
 #include <optional>
 #include <string>
 
+#include "semantic_octomap/ros/input_diagnostics.h"
 #include "semantic_octomap/ros/param_checks.h"
 #include "semantic_octomap/ros/reason_throttle.h"
 #include "ssmi_planner/grid_path_planner.h"
@@ -56,6 +57,7 @@ class PathFollowerNodelet : public nodelet::Nodelet {
       throw;
     }
     tf_listener_ = std::make_unique<tf2_ros::TransformListener>(tf_buffer_, nh);
+    diagnostics_ = std::make_unique<InputDiagnostics>(nh, "roam/PathFollower", namespaceRobotId(nh), 5.0);
     cmd_pub_ = nh.advertise<geometry_msgs::Twist>("cmd_vel", 1);
     status_pub_ = nh.advertise<roam::FollowerStatus>("follower_status", 5);
     path_sub_ = nh.subscribe("planned_path", 1, &PathFollowerNodelet::onPath, this);
@@ -88,7 +90,7 @@ class PathFollowerNodelet : public nodelet::Nodelet {
 
   void onPath(const nav_msgs::PathConstPtr& msg) {
     if (!msg->poses.empty() && msg->header.frame_id != world_frame_) {
-      if (log_throttle_.shouldLog("path frame"))
+      if (diagnostics_->dropped("planned_path", "frame not ~world_frame"))
         NODELET_ERROR("planned_path dropped: it is in frame '%s', the follower drives in '%s'",
                       msg->header.frame_id.c_str(), world_frame_.c_str());
       return;
@@ -97,9 +99,10 @@ class PathFollowerNodelet : public nodelet::Nodelet {
     try {
       poses = fromPathMsg(*msg);
     } catch (const std::invalid_argument& e) {
-      if (log_throttle_.shouldLog("path")) NODELET_ERROR("planned_path dropped: %s", e.what());
+      if (diagnostics_->dropped("planned_path", e.what())) NODELET_ERROR("planned_path dropped: %s", e.what());
       return;
     }
+    diagnostics_->accepted("planned_path");
     path_stamp_ = msg->header.stamp;
     replans_ = 0;
     pursuit_.setPath(std::move(poses));
@@ -110,7 +113,7 @@ class PathFollowerNodelet : public nodelet::Nodelet {
 
   void onGrid(const nav_msgs::OccupancyGridConstPtr& msg) {
     if (msg->header.frame_id != world_frame_) {
-      if (log_throttle_.shouldLog("grid frame"))
+      if (diagnostics_->dropped("projected_map", "frame not ~world_frame"))
         NODELET_ERROR("projected_map dropped: frame '%s', expected '%s'", msg->header.frame_id.c_str(),
                       world_frame_.c_str());
       return;
@@ -118,9 +121,10 @@ class PathFollowerNodelet : public nodelet::Nodelet {
     try {
       grid_ = gridFromMsg(*msg);
     } catch (const std::invalid_argument& e) {
-      if (log_throttle_.shouldLog("grid")) NODELET_ERROR("projected_map dropped: %s", e.what());
+      if (diagnostics_->dropped("projected_map", e.what())) NODELET_ERROR("projected_map dropped: %s", e.what());
       return;
     }
+    diagnostics_->accepted("projected_map");
     updateCheckedGrid();
     if (state_ == roam::FollowerStatus::FOLLOWING && !pursuit_.turningOnTheSpot() && pose_) avoidNewObstacles(*pose_);
   }
@@ -319,6 +323,7 @@ class PathFollowerNodelet : public nodelet::Nodelet {
   ros::WallTime stall_since_;
   ros::WallTime backing_off_until_;  ///< zero unless backing off after a stall
   ReasonThrottle log_throttle_{5.0};
+  std::unique_ptr<InputDiagnostics> diagnostics_;
 
   // ROS
   tf2_ros::Buffer tf_buffer_;

@@ -24,6 +24,7 @@
 #include <optional>
 #include <string>
 
+#include "semantic_octomap/ros/input_diagnostics.h"
 #include "semantic_octomap/ros/mapping_params.h"
 #include "semantic_octomap/ros/semantic_map_source.h"
 #include "ssmi_planner/exploration_supervisor.h"
@@ -52,7 +53,8 @@ class SsmiPlannerNodelet : public nodelet::Nodelet {
       throw;
     }
     tf_listener_ = std::make_unique<tf2_ros::TransformListener>(tf_buffer_, nh);
-    map_source_ = std::make_unique<SemanticMapSource>(nh, mapper.map_topic, mapper.map_options);
+    diagnostics_ = std::make_unique<InputDiagnostics>(nh, "roam/SsmiPlanner", robot_id_, 5.0);
+    map_source_ = std::make_unique<SemanticMapSource>(nh, mapper.map_topic, mapper.map_options, diagnostics_.get());
 
     path_pub_ = nh.advertise<nav_msgs::Path>("planned_path", 1, true);
     goal_pub_ = nh.advertise<geometry_msgs::PoseStamped>("goal", 1, true);
@@ -91,7 +93,18 @@ class SsmiPlannerNodelet : public nodelet::Nodelet {
   }
 
   void onFollowerStatus(const roam::FollowerStatusConstPtr& status) {
-    if (status->header.frame_id == world_frame_) {
+    // Bad contacts are dropped, the state they came with still counts.
+    const bool finite = std::all_of(status->contacts.begin(), status->contacts.end(),
+                                    [](const geometry_msgs::Point& p) { return std::isfinite(p.x) && std::isfinite(p.y); });
+    if (status->header.frame_id != world_frame_) {
+      if (diagnostics_->dropped("follower_status contacts", "frame not ~world_frame"))
+        NODELET_ERROR("follower_status contacts dropped: frame '%s', the planner plans in '%s'",
+                      status->header.frame_id.c_str(), world_frame_.c_str());
+    } else if (!finite) {
+      if (diagnostics_->dropped("follower_status contacts", "not finite"))
+        NODELET_ERROR("follower_status contacts dropped: a contact point is not finite");
+    } else {
+      diagnostics_->accepted("follower_status");
       contacts_.clear();
       for (const geometry_msgs::Point& p : status->contacts) contacts_.emplace_back(p.x, p.y);
     }
@@ -239,6 +252,7 @@ class SsmiPlannerNodelet : public nodelet::Nodelet {
   std::optional<ros::Time> last_path_stamp_;
   std::vector<Eigen::Vector2d> contacts_;  ///< the follower's stalls against unmapped obstacles
   ReasonThrottle log_throttle_{5.0};
+  std::unique_ptr<InputDiagnostics> diagnostics_;
 
   // ROS
   std::unique_ptr<SemanticMapSource> map_source_;

@@ -27,6 +27,7 @@
 #include <memory>
 #include <string>
 
+#include "semantic_octomap/ros/input_diagnostics.h"
 #include "semantic_octomap/ros/mapping_params.h"
 #include "semantic_octomap/ros/semantic_map_source.h"
 #include "ssmi_planner/robot_trail.h"
@@ -63,7 +64,8 @@ class ViewpointOptimizerNodelet : public nodelet::Nodelet {
     // casts from the sensor, so it waits for its mount from tf.
     if (options_.information.mode == ViewpointMode::kExp3d)
       tf_listener_ = std::make_unique<tf2_ros::TransformListener>(tf_buffer_, nh);
-    map_source_ = std::make_unique<SemanticMapSource>(nh, mapper.map_topic, mapper.map_options);
+    input_diagnostics_ = std::make_unique<InputDiagnostics>(nh, "roam/ViewpointOptimizer", robot_id_, 5.0);
+    map_source_ = std::make_unique<SemanticMapSource>(nh, mapper.map_topic, mapper.map_options, input_diagnostics_.get());
 
     path_pub_ = nh.advertise<nav_msgs::Path>("planned_path", 1, true);
     viewpoints_pub_ = nh.advertise<geometry_msgs::PoseArray>("optimized_viewpoints", 1, true);
@@ -105,7 +107,7 @@ class ViewpointOptimizerNodelet : public nodelet::Nodelet {
       return;
     }
     if (msg->header.frame_id != world_frame_) {
-      if (log_throttle_.shouldLog("frame"))
+      if (input_diagnostics_->dropped("frontier_path", "frame not ~world_frame"))
         NODELET_ERROR("frontier path dropped: it is in frame '%s', the map is in '%s'", msg->header.frame_id.c_str(),
                       world_frame_.c_str());
       return;
@@ -114,9 +116,10 @@ class ViewpointOptimizerNodelet : public nodelet::Nodelet {
     try {
       frontier = fromPathMsg(*msg);
     } catch (const std::invalid_argument& e) {
-      if (log_throttle_.shouldLog("malformed")) NODELET_ERROR("frontier path dropped: %s", e.what());
+      if (input_diagnostics_->dropped("frontier_path", e.what())) NODELET_ERROR("frontier path dropped: %s", e.what());
       return;
     }
+    input_diagnostics_->accepted("frontier_path");
     // The planner's path starts at the robot (ExplorationSupervisor::decide): the ground
     // under its footprint is free, though a camera looking ahead may not have seen it.
     trail_.add(frontier.front().position());
@@ -287,6 +290,7 @@ class ViewpointOptimizerNodelet : public nodelet::Nodelet {
   std::weak_ptr<const SharedSemanticMap> last_map_;  ///< the map the cache was computed on
   uint64_t map_version_ = 0;
   ReasonThrottle log_throttle_{5.0};
+  std::unique_ptr<InputDiagnostics> input_diagnostics_;  ///< on /diagnostics (diagnostics_pub_ reports Alg. 4)
 
   // ROS
   std::unique_ptr<SemanticMapSource> map_source_;
