@@ -30,6 +30,7 @@
 #include "roam_alignment/ros/aligner_params.h"
 #include "roam_alignment/ros/camera_conversion.h"
 #include "roam_alignment/tag_aligner.h"
+#include "semantic_octomap/ros/input_diagnostics.h"
 #include "semantic_octomap/ros/param_checks.h"
 #include "semantic_octomap/ros/reason_throttle.h"
 
@@ -67,6 +68,7 @@ class AprilTagAlignerNodelet : public nodelet::Nodelet {
       throw;
     }
     log_throttle_ = ReasonThrottle(params_.log_period);
+    diagnostics_ = std::make_unique<InputDiagnostics>(nh, "roam/AprilTagAligner", params_.robot_id, params_.log_period);
     tf_listener_ = std::make_unique<tf2_ros::TransformListener>(tf_buffer_, nh);
 
     aligned_pub_ = nh.advertise<std_msgs::Bool>("aligned", 1, true);
@@ -110,7 +112,7 @@ class AprilTagAlignerNodelet : public nodelet::Nodelet {
   void onImage(const sensor_msgs::ImageConstPtr& msg) {
     if (aligner_->worldTOdom()) return;  // a frame queued before the subscription ended
     if (!info_) {
-      warn("no camera_info", "image dropped: no camera_info received yet on " + info_sub_.getTopic());
+      drop("no camera_info yet", "image dropped: no camera_info received yet on " + info_sub_.getTopic());
       return;
     }
     alignment::GreyImage grey;
@@ -123,9 +125,10 @@ class AprilTagAlignerNodelet : public nodelet::Nodelet {
       intrinsics = intrinsicsFromCameraInfo(*info_);
       grey = greyFromImage(*msg);
     } catch (const std::invalid_argument& e) {
-      if (log_throttle_.shouldLog("bad image")) NODELET_ERROR("image dropped: %s", e.what());
+      if (diagnostics_->dropped("image", e.what())) NODELET_ERROR("image dropped: %s", e.what());
       return;
     }
+    diagnostics_->accepted("image");
     if (hasDistortion(*info_) && log_throttle_.shouldLog("distortion"))
       NODELET_WARN("camera_info has distortion coefficients, which the tag pose ignores: subscribe a rectified image");
 
@@ -139,8 +142,8 @@ class AprilTagAlignerNodelet : public nodelet::Nodelet {
       odom_T_camera = tf2::transformToEigen(tf_buffer_.lookupTransform(
           params_.odom_frame, msg->header.frame_id, msg->header.stamp, ros::Duration(params_.tf_timeout)));
     } catch (const tf2::TransformException& e) {
-      warn("tf", "tag seen but not used: no tf " + params_.odom_frame + " -> '" + msg->header.frame_id +
-                     "' at the image's stamp: " + e.what());
+      drop("tag seen, no tf at the image's stamp", "tag seen but not used: no tf " + params_.odom_frame + " -> '" +
+                                                       msg->header.frame_id + "' at the image's stamp: " + e.what());
       return;
     }
     aligner_->add(step, odom_T_camera);
@@ -193,6 +196,11 @@ class AprilTagAlignerNodelet : public nodelet::Nodelet {
     if (log_throttle_.shouldLog(reason)) NODELET_WARN("%s", text.c_str());
   }
 
+  /// An image not used: counted on /diagnostics, logged at most once per ~log_period.
+  void drop(const std::string& reason, const std::string& text) {
+    if (diagnostics_->dropped("image", reason)) NODELET_WARN("%s", text.c_str());
+  }
+
   void onTfTimer(const ros::TimerEvent&) { publishTf(); }
 
   void publishTf() {
@@ -208,7 +216,8 @@ class AprilTagAlignerNodelet : public nodelet::Nodelet {
   std::unique_ptr<alignment::TagAligner> aligner_;
   sensor_msgs::CameraInfoConstPtr info_;
   ros::WallTime collect_start_;
-  ReasonThrottle log_throttle_;
+  ReasonThrottle log_throttle_;  ///< for what is not a dropped input (no tag in view, inconsistent sightings)
+  std::unique_ptr<InputDiagnostics> diagnostics_;
 
   tf2_ros::Buffer tf_buffer_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;

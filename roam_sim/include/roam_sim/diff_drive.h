@@ -36,6 +36,7 @@ class DiffDrive {
   bool step(double commanded_linear, double commanded_angular, double dt, const World* world);
 
   const Pose2D& pose() const { return pose_; }
+  const DiffDriveOptions& options() const { return options_; }
   double linearVelocity() const { return v_; }
   double angularVelocity() const { return w_; }
   /// Whether the footprint at `pose` touches a solid of `world` in the body's band.

@@ -31,6 +31,7 @@
 #include "roam_sim/ros/world_params.h"
 #include "semantic_octomap/map_codec.h"
 #include "semantic_octomap/ros/mapping_params.h"
+#include "semantic_octomap/ros/input_diagnostics.h"
 #include "semantic_octomap/ros/reason_throttle.h"
 #include "semantic_octomap/ros/param_checks.h"
 
@@ -88,24 +89,26 @@ struct BadMap : std::runtime_error {
 /// The map of a message, in a tree of the message's own resolution and K_s (a map is
 /// evaluated at its resolution) and the node's palette, which the map's must equal.
 std::unique_ptr<SemanticOcTree> mapFromMessage(const roam::SemanticOctomap& msg, const ClassPalette& palette) {
-  if (msg.codec != MapCodec::kName) throw BadMap("codec", "codec '" + msg.codec + "' is not " + MapCodec::kName);
-  if (msg.is_delta) throw BadMap("delta", "it is a delta; only full maps can be evaluated");
+  if (msg.codec != MapCodec::kName)
+    throw BadMap("unknown codec", "codec '" + msg.codec + "' is not " + MapCodec::kName);
+  if (msg.is_delta) throw BadMap("a delta", "it is a delta; only full maps can be evaluated");
   MapCodec::Decoded decoded;
   try {
     decoded = MapCodec::decode(msg.data);
   } catch (const std::runtime_error& e) {
-    throw BadMap("decode", std::string("undecodable: ") + e.what());
+    throw BadMap("undecodable", std::string("undecodable: ") + e.what());
   }
-  if (decoded.delta) throw BadMap("delta", "its payload is a delta; only full maps can be evaluated");
+  if (decoded.delta) throw BadMap("a delta", "its payload is a delta; only full maps can be evaluated");
   if (decoded.resolution != msg.resolution || decoded.num_stored_classes != msg.num_stored_classes)
-    throw BadMap("header", "the message's resolution / K_s (" + std::to_string(msg.resolution) + " m, " +
-                               std::to_string(msg.num_stored_classes) + ") are not its payload's (" +
-                               std::to_string(decoded.resolution) + " m, " +
-                               std::to_string(decoded.num_stored_classes) + ")");
+    throw BadMap("header not its payload's",
+                 "the message's resolution / K_s (" + std::to_string(msg.resolution) + " m, " +
+                     std::to_string(msg.num_stored_classes) + ") are not its payload's (" +
+                     std::to_string(decoded.resolution) + " m, " + std::to_string(decoded.num_stored_classes) + ")");
   std::vector<uint16_t> ids;
   for (const SemanticClass& c : palette.classes()) ids.push_back(c.id);
   if (decoded.class_ids != ids)
-    throw BadMap("classes", "its class ids " + idList(decoded.class_ids) + " are not those of ~classes " + idList(ids));
+    throw BadMap("other class ids",
+                 "its class ids " + idList(decoded.class_ids) + " are not those of ~classes " + idList(ids));
   SemanticOcTreeOptions options;
   options.resolution = decoded.resolution;
   options.num_stored_classes = decoded.num_stored_classes;
@@ -116,7 +119,7 @@ std::unique_ptr<SemanticOcTree> mapFromMessage(const roam::SemanticOctomap& msg,
     tree = std::make_unique<SemanticOcTree>(options);
     MapCodec::apply(decoded, *tree);
   } catch (const std::exception& e) {
-    throw BadMap("decode", std::string("unusable: ") + e.what());
+    throw BadMap("undecodable", std::string("unusable: ") + e.what());
   }
   return tree;
 }
@@ -177,6 +180,9 @@ class GroundTruthMetricsNodelet : public nodelet::Nodelet {
       throw;
     }
 
+    // One node for the whole team (it scores every robot's map): "simulator" stands
+    // where a robot's nodes name their robot.
+    diagnostics_ = std::make_unique<InputDiagnostics>(nh, "roam/GroundTruthMetrics", "simulator");
     for (std::size_t i = 0; i < robots_.size(); ++i) {
       Robot& r = robots_[i];
       r.metrics_pub = nh.advertise<roam::GroundTruthMetrics>(r.id + "/ground_truth_metrics", 5, true);
@@ -256,12 +262,12 @@ class GroundTruthMetricsNodelet : public nodelet::Nodelet {
       const std::unique_ptr<SemanticOcTree> map = mapFromMessage(msg, palette_);
       record.metrics = sim::evaluateMap(*map, *world_, options_);
     } catch (const BadMap& e) {
-      if (log_throttle_.shouldLog(robot.id + " " + e.reason))
+      if (diagnostics_->dropped(robot.id + " map", e.reason))
         NODELET_ERROR("map dropped: %s/%s version %llu: %s; the previous metrics stand",
                       robot.id.c_str(), map_topic_.c_str(), static_cast<unsigned long long>(msg.map_version), e.what());
       return;
     } catch (const std::invalid_argument& e) {
-      if (log_throttle_.shouldLog(robot.id + " box"))
+      if (diagnostics_->dropped(robot.id + " map", "not evaluable in the box"))
         NODELET_ERROR("map dropped: %s/%s version %llu cannot be evaluated in the box: %s",
                       robot.id.c_str(), map_topic_.c_str(), static_cast<unsigned long long>(msg.map_version), e.what());
       return;
@@ -273,6 +279,7 @@ class GroundTruthMetricsNodelet : public nodelet::Nodelet {
     record.evaluation_ms = (ros::WallTime::now() - start).toSec() * 1e3;
     robot.metrics_pub.publish(toMessage(record, msg.header));
     robot.last_version = msg.map_version;
+    diagnostics_->accepted(robot.id + " map");
     ++robot.evaluations;
     if (robot.evaluations == 1 || robot.evaluations % 100 == 0)
       NODELET_INFO("%s map version %llu evaluated in %.0f ms: volume coverage %.3f, ground coverage %.3f",
@@ -329,6 +336,7 @@ class GroundTruthMetricsNodelet : public nodelet::Nodelet {
   std::vector<sim::MetricsRecord> records_;
   std::unique_ptr<sim::MetricsCsvLog> csv_log_;
   ReasonThrottle log_throttle_;  ///< used only while evaluating_ is held
+  std::unique_ptr<InputDiagnostics> diagnostics_;
 
   // ROS
   ros::ServiceServer write_csv_;

@@ -40,6 +40,7 @@
 #include "roam_sim/rgbd_camera.h"
 #include "roam_sim/ros/world_params.h"
 #include "semantic_octomap/ros/mapping_params.h"
+#include "semantic_octomap/ros/input_diagnostics.h"
 #include "semantic_octomap/ros/reason_throttle.h"
 #include "semantic_octomap/ros/param_checks.h"
 
@@ -117,6 +118,7 @@ class SimRobotNodelet : public nodelet::Nodelet {
     // The RGB image is registered to the depth image: the same intrinsics, beside it
     // as image_transport expects (camera/rgb/image + camera/rgb/camera_info).
     rgb_info_pub_ = nh.advertise<sensor_msgs::CameraInfo>("camera/rgb/camera_info", 2);
+    diagnostics_ = std::make_unique<InputDiagnostics>(nh, "roam/SimRobot", robot_id_);
     cmd_sub_ = nh.subscribe("cmd_vel", 10, &SimRobotNodelet::onCmdVel, this);
 
     // The fixed transforms, latched on /tf_static.
@@ -257,7 +259,7 @@ class SimRobotNodelet : public nodelet::Nodelet {
   void onCmdVel(const geometry_msgs::TwistConstPtr& msg) {
     const double v = msg->linear.x, w = msg->angular.z;
     if (!std::isfinite(v) || !std::isfinite(w)) {
-      if (log_throttle_.shouldLog("cmd_vel"))
+      if (diagnostics_->dropped("cmd_vel", "not finite"))
         NODELET_ERROR("cmd_vel dropped: linear.x = %f, angular.z = %f is not finite; the last valid command stands",
                       v, w);
       return;
@@ -266,6 +268,14 @@ class SimRobotNodelet : public nodelet::Nodelet {
       if (log_throttle_.shouldLog("cmd_vel holonomic"))
         NODELET_WARN("cmd_vel: a differential drive uses only linear.x and angular.z; the other components are ignored");
     }
+    // DiffDrive clamps; counted because a planner asking for more than the base can
+    // do is worth a look.
+    const sim::DiffDriveOptions& limits = drive_->options();
+    if ((std::fabs(v) > limits.max_linear_speed || std::fabs(w) > limits.max_angular_speed) &&
+        diagnostics_->dropped("cmd_vel", "beyond the speed limits, clamped"))
+      NODELET_WARN("cmd_vel (%g m/s, %g rad/s) beyond ~max_linear_speed %g / ~max_angular_speed %g: clamped", v, w,
+                   limits.max_linear_speed, limits.max_angular_speed);
+    diagnostics_->accepted("cmd_vel");
     std::lock_guard<std::mutex> lock(cmd_mutex_);
     cmd_v_ = v;
     cmd_w_ = w;
@@ -409,6 +419,7 @@ class SimRobotNodelet : public nodelet::Nodelet {
   uint64_t frames_ = 0;  // touched only while rendering_ is held
   double render_ms_sum_ = 0.0;
   ReasonThrottle log_throttle_;
+  std::unique_ptr<InputDiagnostics> diagnostics_;
 
   // ROS
   ros::Publisher odom_pub_, truth_pub_, depth_pub_, labels_pub_, rgb_pub_, info_pub_, rgb_info_pub_;
