@@ -54,6 +54,12 @@ if(CATKIN_ENABLE_TESTING)
                         ${catkin_LIBRARIES})
   add_dependencies(roam_ground_truth_metrics_test roam_sim_nodelets roam_semantic_octomap_nodelets
                    ${roam_EXPORTED_TARGETS})
+  # launch/explore.launch without a simulator: issue 11's bad-input matrix (/diagnostics
+  # counters, nodes alive, nothing changed) for the mapping, planner, optimiser and follower.
+  add_rostest_gtest(roam_bad_input_test bad_input.test bad_input_test.cpp)
+  target_include_directories(roam_bad_input_test PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(roam_bad_input_test ${catkin_LIBRARIES})
+  add_dependencies(roam_bad_input_test roam_semantic_octomap_nodelets roam_ssmi_planner_nodelets ${roam_EXPORTED_TARGETS})
   # roam/Consensus alone: bad peer messages dropped with a warning, good ones integrated.
   add_rostest_gtest(roam_consensus_edge_test consensus_edge.test consensus_edge_test.cpp)
   target_include_directories(roam_consensus_edge_test PRIVATE ${catkin_INCLUDE_DIRS})

@@ -125,6 +125,7 @@ class Harness {
           metrics_.push_back(m);
         });
     rosout_ = std::make_unique<roam::test::RosoutRecord>(nh_);
+    diagnostics_ = std::make_unique<roam::test::DiagnosticsRecord>(nh_);
   }
   ~Harness() {
     if (!csv_path_.empty()) std::remove(csv_path_.c_str());
@@ -158,6 +159,7 @@ class Harness {
   const roam::SemanticOctomap& finalMap() const { return final_map_; }
   const std::string& csvPath() const { return csv_path_; }
   size_t logSize() { return rosout_->size(); }
+  roam::test::DiagnosticsRecord& diagnostics() { return *diagnostics_; }
   /// An ERROR since log position `from` holding every text.
   std::string waitForError(size_t from, const std::vector<std::string>& texts) {
     return rosout_->waitForError(
@@ -260,6 +262,7 @@ class Harness {
   ros::Publisher tf_pub_, tf_static_pub_, depth_pub_, labels_pub_, info_pub_, map_pub_;
   ros::Subscriber stats_sub_, metrics_sub_;
   std::unique_ptr<roam::test::RosoutRecord> rosout_;
+  std::unique_ptr<roam::test::DiagnosticsRecord> diagnostics_;
   std::mutex mutex_;
   roam::MapStats::ConstPtr stats_;
   std::vector<roam::GroundTruthMetrics::ConstPtr> metrics_;
@@ -453,10 +456,11 @@ TEST(GroundTruthMetrics, BadMapsAreLoggedAndDroppedAndTheNodeCarriesOn) {
     std::string what;
     roam::SemanticOctomap msg;
     std::vector<std::string> error;
+    std::string counter;  ///< on /diagnostics
   };
   std::vector<BadMap> bad;
   {
-    BadMap truncated{"a truncated payload", good, {"robot1", "undecodable"}};
+    BadMap truncated{"a truncated payload", good, {"robot1", "undecodable"}, "dropped robot1 map: undecodable"};
     truncated.msg.data.resize(good.data.size() / 2);
     truncated.msg.map_version = good.map_version + 1;
     bad.push_back(truncated);
@@ -470,19 +474,37 @@ TEST(GroundTruthMetrics, BadMapsAreLoggedAndDroppedAndTheNodeCarriesOn) {
     options.num_stored_classes = good.num_stored_classes;
     options.palette = roam::ClassPalette(classes);
     const roam::SemanticOcTree other(options);
-    BadMap foreign{"a map of other classes", good, {"robot1", "class ids"}};
+    BadMap foreign{"a map of other classes", good, {"robot1", "class ids"}, "dropped robot1 map: other class ids"};
     foreign.msg.data = roam::MapCodec::encode(other, roam::MapEncodeOptions());
     foreign.msg.uncompressed_size = roam::MapCodec::declaredBodySize(foreign.msg.data);
     foreign.msg.map_version = good.map_version + 2;
     bad.push_back(foreign);
   }
+  {
+    BadMap resolution{"a header whose resolution is not its payload's", good, {"robot1", "resolution"},
+                      "dropped robot1 map: header not its payload's"};
+    resolution.msg.resolution = 2 * good.resolution;
+    resolution.msg.map_version = good.map_version + 3;
+    bad.push_back(resolution);
+  }
+  {
+    BadMap codec{"an unknown codec", good, {"robot1", "codec"}, "dropped robot1 map: unknown codec"};
+    codec.msg.codec = "zip";
+    codec.msg.map_version = good.map_version + 4;
+    bad.push_back(codec);
+  }
+  const std::string node = "roam/GroundTruthMetrics: simulator";
+  ASSERT_TRUE(waitFor([&] { return harness->diagnostics().has(node); }, kLogTimeout)) << "no " << node << " on /diagnostics";
   for (const BadMap& b : bad) {
     SCOPED_TRACE(b.what);
     const size_t log_from = harness->logSize();
+    const uint64_t dropped = harness->diagnostics().count(node, b.counter);
     ASSERT_TRUE(harness->publishMap(b.msg)) << "the metrics node does not subscribe robot1's maps";
     const std::string error = harness->waitForError(log_from, b.error);
     EXPECT_FALSE(error.empty()) << "no ROS error naming the problem on /rosout within " << kLogTimeout << " s";
     if (!error.empty()) std::printf("%s -> \"%s\"\n", b.what.c_str(), error.c_str());
+    EXPECT_TRUE(harness->diagnostics().waitAbove(node, b.counter, dropped, kLogTimeout))
+        << "'" << b.counter << "' did not go up on /diagnostics";
   }
   EXPECT_EQ(harness->metrics().size(), evaluations) << "a bad map was evaluated";
 
@@ -495,7 +517,7 @@ TEST(GroundTruthMetrics, BadMapsAreLoggedAndDroppedAndTheNodeCarriesOn) {
 
   // Still evaluating: the good map again, as a new version, scores as before.
   roam::SemanticOctomap again = good;
-  again.map_version = good.map_version + 3;
+  again.map_version = good.map_version + 5;
   ASSERT_TRUE(harness->publishMap(again));
   ASSERT_TRUE(waitFor([&] { return harness->metricsOf(again.map_version) != nullptr; }, kMapTimeout))
       << "the good map published after the bad ones is not evaluated";
@@ -506,18 +528,4 @@ TEST(GroundTruthMetrics, BadMapsAreLoggedAndDroppedAndTheNodeCarriesOn) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  testing::InitGoogleTest(&argc, argv);
-  ros::init(argc, argv, "roam_ground_truth_metrics_test");
-  ros::AsyncSpinner spinner(2);  // callbacks run while the tests wait
-  spinner.start();
-  int result = 1;
-  {
-    Harness h;
-    harness = &h;
-    result = RUN_ALL_TESTS();
-    harness = nullptr;
-  }
-  spinner.stop();
-  return result;
-}
+int main(int argc, char** argv) { return roam::test::runTests(argc, argv, "roam_ground_truth_metrics_test", harness); }

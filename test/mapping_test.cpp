@@ -885,19 +885,4 @@ TEST(Mapping, BadInputsAreDroppedWithAnErrorAndSurvived) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  testing::InitGoogleTest(&argc, argv);
-  ros::init(argc, argv, "roam_mapping_test");
-  ros::AsyncSpinner spinner(2);  // callbacks run while the tests wait
-  spinner.start();
-  int result = 1;
-  {
-    Harness h;
-    harness = &h;
-    result = RUN_ALL_TESTS();
-    harness = nullptr;
-  }
-  spinner.stop();
-  ros::shutdown();
-  return result;
-}
+int main(int argc, char** argv) { return roam::test::runTests(argc, argv, "roam_mapping_test", harness); }

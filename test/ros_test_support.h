@@ -1,12 +1,18 @@
 #ifndef ROAM_TEST_ROS_TEST_SUPPORT_H
 #define ROAM_TEST_ROS_TEST_SUPPORT_H
 
-// What the rostest nodes share: bounded waiting and a record of /rosout.
+// What the rostest nodes share: bounded waiting, a record of /rosout and the input
+// counters the nodes report on /diagnostics.
+#include <diagnostic_msgs/DiagnosticArray.h>
+#include <gtest/gtest.h>
 #include <ros/ros.h>
 #include <rosgraph_msgs/Log.h>
 
+#include <cstdlib>
 #include <functional>
+#include <map>
 #include <mutex>
+#include <string>
 #include <vector>
 
 namespace roam {
@@ -74,6 +80,83 @@ class RosoutRecord {
   std::vector<rosgraph_msgs::Log> log_;
   ros::Subscriber sub_;
 };
+
+/// The newest status of every node on /diagnostics (InputDiagnostics: one status per
+/// node, one KeyValue per counter), for checking that a bad input was counted.
+class DiagnosticsRecord {
+ public:
+  explicit DiagnosticsRecord(ros::NodeHandle& nh)
+      : sub_(nh.subscribe<diagnostic_msgs::DiagnosticArray>(
+            "/diagnostics", 100, [this](const diagnostic_msgs::DiagnosticArray::ConstPtr& m) {
+              std::lock_guard<std::mutex> lock(mutex_);
+              for (const diagnostic_msgs::DiagnosticStatus& s : m->status) newest_[s.name] = s;
+            })) {}
+
+  /// Whether a status named `name` has come.
+  bool has(const std::string& name) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return newest_.count(name) > 0;
+  }
+  /// The counter `key` of status `name` in its newest report; 0 when not (yet) there.
+  uint64_t count(const std::string& name, const std::string& key) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const auto it = newest_.find(name);
+    if (it == newest_.end()) return 0;
+    for (const diagnostic_msgs::KeyValue& kv : it->second.values)
+      if (kv.key == key) return std::strtoull(kv.value.c_str(), nullptr, 10);
+    return 0;
+  }
+  /// The sum of the counters of status `name` whose key holds every one of `parts`
+  /// (a reason that names sizes or offsets, which InputCounters writes as '#').
+  uint64_t countWith(const std::string& name, const std::vector<std::string>& parts) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const auto it = newest_.find(name);
+    if (it == newest_.end()) return 0;
+    uint64_t sum = 0;
+    for (const diagnostic_msgs::KeyValue& kv : it->second.values) {
+      bool all = true;
+      for (const std::string& part : parts) all = all && kv.key.find(part) != std::string::npos;
+      if (all) sum += std::strtoull(kv.value.c_str(), nullptr, 10);
+    }
+    return sum;
+  }
+  /// The level of status `name` in its newest report (-1 when none came).
+  int level(const std::string& name) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const auto it = newest_.find(name);
+    return it == newest_.end() ? -1 : it->second.level;
+  }
+  /// Waits up to `seconds` for counter `key` of `name` to exceed `above`.
+  bool waitAbove(const std::string& name, const std::string& key, uint64_t above, double seconds) {
+    return waitFor([&] { return count(name, key) > above; }, seconds);
+  }
+
+ private:
+  std::mutex mutex_;
+  std::map<std::string, diagnostic_msgs::DiagnosticStatus> newest_;
+  ros::Subscriber sub_;
+};
+
+/// A rostest node's main: GTest and ROS initialised, callbacks spinning on two threads
+/// while the tests wait, `harness` pointing at a Harness (made after ros::init: it
+/// subscribes) for as long as the tests run.
+template <class Harness>
+int runTests(int argc, char** argv, const std::string& node, Harness*& harness) {
+  ::testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, node);
+  ros::AsyncSpinner spinner(2);
+  spinner.start();
+  int result = 1;
+  {
+    Harness h;
+    harness = &h;
+    result = RUN_ALL_TESTS();
+    harness = nullptr;
+  }
+  spinner.stop();
+  ros::shutdown();
+  return result;
+}
 
 }  // namespace test
 }  // namespace roam
