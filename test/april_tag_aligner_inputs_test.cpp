@@ -1,6 +1,7 @@
 // roam/AprilTagAligner's bad input (test/april_tag_aligner_inputs.test: the aligner alone
 // in namespace robot4, tag 7 of 0.4 m, N = 2). Each bad message is logged naming the
-// problem and dropped, the node lives on, and good input afterwards still aligns:
+// problem, counted on /diagnostics under its reason, and dropped, the node lives on, and
+// good input afterwards still aligns:
 //  - an image before any camera_info;
 //  - an image in a depth encoding; an image of another size than camera_info; an
 //    uncalibrated camera_info (K all zero);
@@ -20,6 +21,7 @@
 
 #include <atomic>
 #include <string>
+#include <vector>
 
 #include "rendered_tag_scene.h"
 #include "ros_test_support.h"
@@ -101,6 +103,7 @@ class AlignerInputsTest : public ::testing::Test {
   ros::NodeHandle nh_;
   ros::AsyncSpinner spinner_{2};
   roam::test::RosoutRecord rosout_{nh_};
+  roam::test::DiagnosticsRecord diagnostics_{nh_};
   ros::Publisher image_pub_, info_pub_;
   ros::Subscriber aligned_sub_;
   std::atomic<bool> aligned_{false};
@@ -133,6 +136,16 @@ TEST_F(AlignerInputsTest, BadInputIsLoggedAndDroppedAndGoodInputStillAligns) {
   EXPECT_TRUE(publishUntilLogged(rendered(world_T_camera), rosgraph_msgs::Log::WARN, "no tf robot4/odom"))
       << "tag seen, camera frame unknown";
   EXPECT_FALSE(aligned_);
+  // Each drop counted under its reason (InputDiagnostics writes numbers as '#').
+  const std::string node = "roam/AprilTagAligner: robot4";
+  const std::vector<std::vector<std::string>> counters = {{"dropped image: no camera_info yet"},
+                                                          {"dropped image:", "encoding '#FC#'"},
+                                                          {"dropped image:", "image is #x#"},
+                                                          {"dropped image:", "uncalibrated"},
+                                                          {"dropped image: tag seen, no tf at the image's stamp"}};
+  for (const auto& counter : counters)
+    EXPECT_TRUE(waitFor([&] { return diagnostics_.countWith(node, counter) > 0; }, 3.0))
+        << "no counter with '" << counter.back() << "' in " << node << " on /diagnostics";
 
   // Now the camera's pose in odom, and N = 2 images: aligned at the true offset.
   tf2_ros::StaticTransformBroadcaster static_tf;

@@ -6,7 +6,9 @@
 //  - tf world -> robot1/camera is available;
 //  - cmd_vel (0.3 m/s, 0) for 2 s moves the ground-truth pose 0.6 m +- 0.1 along the
 //    heading, and odom equals the ground truth seen from the odom frame;
-//  - a NaN cmd_vel is dropped with an error on /rosout and the robot stays put.
+//  - a NaN cmd_vel is dropped with an error on /rosout and counted on /diagnostics, and
+//    the robot stays put; a huge one is clamped (and counted); a 1 kHz flood of NaN
+//    commands is counted and survived.
 // Every wait has a timeout, so a broken nodelet fails the test instead of hanging it.
 #include <geometry_msgs/PoseStamped.h>
 #include <geometry_msgs/Twist.h>
@@ -36,8 +38,10 @@
 namespace {
 
 const std::string kNs = "/robot1";
+const std::string kDiagnostics = "roam/SimRobot: robot1";  // its /diagnostics status
 constexpr double kConnectTimeout = 40.0;  // [s] the world being built, the nodelet loading
 constexpr double kLogTimeout = 5.0;       // [s] an error reaching /rosout
+constexpr double kDiagnosticsTimeout = 3.0;  // [s] two /diagnostics periods and slack
 
 using roam::test::waitFor;
 
@@ -94,6 +98,7 @@ class SimRobotTest : public ::testing::Test {
                                                          frames_[m->header.stamp].info = m;
                                                        });
     rosout_ = std::make_unique<roam::test::RosoutRecord>(nh_);
+    diagnostics_ = std::make_unique<roam::test::DiagnosticsRecord>(nh_);
     ASSERT_TRUE(waitFor([this] { return latestTruth() && latestOdom() && cmd_pub_.getNumSubscribers() > 0; },
                         kConnectTimeout))
         << "no ground_truth_pose / odom from " << kNs << ", or nobody subscribes cmd_vel, within " << kConnectTimeout
@@ -126,6 +131,14 @@ class SimRobotTest : public ::testing::Test {
   bool standStill() {
     publishFor(geometry_msgs::Twist(), 0.3);
     return waitStopped(0.5, 10.0);
+  }
+
+  /// The base stands still and reports on /diagnostics: ready to count what comes next.
+  ::testing::AssertionResult standsStillAndReports() {
+    if (!standStill()) return ::testing::AssertionFailure() << "the base does not stand still";
+    if (!waitFor([&] { return diagnostics_->has(kDiagnostics); }, kDiagnosticsTimeout))
+      return ::testing::AssertionFailure() << "no '" << kDiagnostics << "' on /diagnostics";
+    return ::testing::AssertionSuccess();
   }
 
   /// Waits until the base has stood still (zero odom twist) for `seconds`.
@@ -170,6 +183,7 @@ class SimRobotTest : public ::testing::Test {
   ros::Publisher cmd_pub_;
   ros::Subscriber truth_sub_, odom_sub_, depth_sub_, labels_sub_, rgb_sub_, info_sub_;
   std::unique_ptr<roam::test::RosoutRecord> rosout_;
+  std::unique_ptr<roam::test::DiagnosticsRecord> diagnostics_;
   std::mutex mutex_;
   geometry_msgs::PoseStamped::ConstPtr truth_;
   nav_msgs::Odometry::ConstPtr odom_;
@@ -281,8 +295,9 @@ TEST_F(SimRobotTest, DrivesByCmdVelAndOdomAgreesWithGroundTruth) {
 }
 
 TEST_F(SimRobotTest, NanCmdVelIsDroppedWithAnError) {
-  ASSERT_TRUE(standStill()) << "the base does not stand still";
+  ASSERT_TRUE(standsStillAndReports());
   const Pose2 before = toPose2(latestTruth()->pose);
+  const uint64_t dropped = diagnostics_->count(kDiagnostics, "dropped cmd_vel: not finite");
 
   geometry_msgs::Twist nan;
   nan.linear.x = std::numeric_limits<double>::quiet_NaN();
@@ -295,6 +310,48 @@ TEST_F(SimRobotTest, NanCmdVelIsDroppedWithAnError) {
   EXPECT_NEAR(after.y, before.y, 1e-9);
   EXPECT_NEAR(angleDiff(after.yaw, before.yaw), 0.0, 1e-9);
   EXPECT_TRUE(std::isfinite(after.x) && std::isfinite(after.y) && std::isfinite(after.yaw));
+  EXPECT_TRUE(diagnostics_->waitAbove(kDiagnostics, "dropped cmd_vel: not finite", dropped, kDiagnosticsTimeout))
+      << "the NaN commands are not counted on /diagnostics";
+}
+
+TEST_F(SimRobotTest, HugeCmdVelIsClampedAndCounted) {
+  ASSERT_TRUE(standsStillAndReports());
+  const std::string counter = "dropped cmd_vel: beyond the speed limits, clamped";
+  const uint64_t clamped = diagnostics_->count(kDiagnostics, counter);
+  const Pose2 before = toPose2(latestTruth()->pose);
+  geometry_msgs::Twist huge;
+  huge.linear.x = 1e9;
+  const double seconds = 0.3;
+  publishFor(huge, seconds);
+  ASSERT_TRUE(standStill()) << "the base does not stop after a huge command";
+  const Pose2 after = toPose2(latestTruth()->pose);
+  // ~max_linear_speed (1 m/s by default) reached at 1 m/s^2: far less than 1 m in 0.3 s
+  // plus the stop, and nowhere near 1e9 m/s.
+  EXPECT_TRUE(std::isfinite(after.x) && std::isfinite(after.y));
+  EXPECT_LT(std::hypot(after.x - before.x, after.y - before.y), 1.0);
+  EXPECT_TRUE(diagnostics_->waitAbove(kDiagnostics, counter, clamped, kDiagnosticsTimeout))
+      << "the clamped commands are not counted on /diagnostics";
+}
+
+TEST_F(SimRobotTest, FloodOfNanCmdVelIsCountedAndSurvived) {
+  ASSERT_TRUE(standsStillAndReports());
+  const std::string counter = "dropped cmd_vel: not finite";
+  const uint64_t dropped = diagnostics_->count(kDiagnostics, counter);
+  const Pose2 before = toPose2(latestTruth()->pose);
+  geometry_msgs::Twist nan;
+  nan.angular.z = std::numeric_limits<double>::quiet_NaN();
+  publishFor(nan, 1.0, 1000.0);
+  EXPECT_TRUE(diagnostics_->waitAbove(kDiagnostics, counter, dropped + 100, kDiagnosticsTimeout))
+      << "fewer than 100 of ~1000 flooded commands were counted";
+  const Pose2 after = toPose2(latestTruth()->pose);
+  EXPECT_NEAR(after.x, before.x, 1e-9);
+  EXPECT_NEAR(after.y, before.y, 1e-9);
+  // Still driven: a good command moves it.
+  geometry_msgs::Twist turn;
+  turn.angular.z = 0.5;
+  publishFor(turn, 0.5);
+  EXPECT_GT(std::fabs(angleDiff(toPose2(latestTruth()->pose).yaw, after.yaw)), 0.02) << "no longer driven by cmd_vel";
+  EXPECT_TRUE(standStill());
 }
 
 }  // namespace
