@@ -3,8 +3,8 @@
 
 Reads rss.csv (scripts/rss_sampler.py), progress.csv (explore_monitor.py --csv),
 team.txt (scripts/team's output) and logs/ (every process's output). Prints per process
-its RSS at the end of its warm-up (the first sample 5 minutes after it started) and at
-the end, the growth in % and per hour (least-squares slope after the warm-up); per robot
+its RSS at the end of its warm-up (the median of the samples 5 to 7 minutes after it
+started) and at the end (the median of its last 2 minutes), the growth in % and per hour (least-squares slope after the warm-up); per robot
 the last message rates (bytes/s per kind) and its ERROR / FATAL log lines (the most
 frequent ones); node deaths and whether the restarted robot resumed its map.
 Exit status 1 when a node died, the restarted robot did not resume, or a process's RSS
@@ -20,6 +20,7 @@ import re
 import sys
 
 WARM_UP_S = 300.0
+WINDOW_S = 120.0  # the medians at both ends of the measured stretch
 
 
 def rss_series(path):
@@ -31,18 +32,22 @@ def rss_series(path):
 
 
 def growth(samples):
-    """(kB after warm-up, kB at the end, growth %, % per hour) or None when too short."""
+    """(kB after warm-up, kB at the end, growth %, % per hour) or None when too short.
+    Both ends are medians over WINDOW_S: one sample swings by +-5 % with the allocator
+    (1 MB map messages come and go), so a single one at a dip would read as growth."""
     start = samples[0][0]
     after = [(t, kb) for t, kb in samples if t >= start + WARM_UP_S]
-    if len(after) < 3:
+    if len(after) < 3 or after[-1][0] - after[0][0] < 2 * WINDOW_S:
         return None
-    t0, base = after[0]
+    median = lambda values: sorted(values)[len(values) // 2]
+    base = median([kb for t, kb in after if t <= after[0][0] + WINDOW_S])
+    end = median([kb for t, kb in after if t >= after[-1][0] - WINDOW_S])
     n = len(after)
     mean_t = sum(t for t, _ in after) / n
     mean_kb = sum(kb for _, kb in after) / n
     var = sum((t - mean_t) ** 2 for t, _ in after)
     slope = sum((t - mean_t) * (kb - mean_kb) for t, kb in after) / var if var > 0 else 0.0
-    return base, after[-1][1], 100.0 * (after[-1][1] - base) / base, 100.0 * slope * 3600.0 / base
+    return base, end, 100.0 * (end - base) / base, 100.0 * slope * 3600.0 / base
 
 
 def main():
@@ -54,7 +59,7 @@ def main():
     d = args.directory
     failures = []
 
-    print("== resident memory per process (after its 5 min warm-up -> end)")
+    print("== resident memory per process (median of 2 min after its 5 min warm-up -> of its last 2 min)")
     for (robot, process, pid), samples in sorted(rss_series(os.path.join(d, "rss.csv")).items()):
         g = growth(samples)
         if g is None:
