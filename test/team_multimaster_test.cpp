@@ -5,14 +5,17 @@
 // between them. The link robot1 - robot2 is down from 30 s to 60 s (nftables drops every
 // packet between their hosts), robot3 is killed (SIGKILL to all its processes) at 70 s.
 // Checked from the script's output: no node of robot1 or robot2 died; both kept driving
-// during the cut (exploration continues on both sides) and both entered a new planning
-// round during it (the ledger does not deadlock); after the link returned, phi between
+// during the cut (exploration continues on both sides); neither stayed in one planning
+// round longer than the plan timeout allows (the ledger does not deadlock: a robot
+// driving one long row, e.g. through the whole cut, is ready again after
+// ~plan_timeout); after the link returned, phi between
 // them (6.2) fell below its value before the cut within 60 s, on both; after robot3's
 // death both entered new rounds (robot3 is dropped after the ledger's silence timeout).
 // Needs root (network namespaces): skipped otherwise.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -26,6 +29,10 @@ namespace {
 
 constexpr double kCutStart = 30.0, kCutEnd = 60.0, kKillTime = 70.0, kSeconds = 130.0;
 constexpr double kSilenceTimeout = 5.0;  // config/team_sim.yaml
+constexpr double kPlanTimeout = 30.0;    // config/team_sim.yaml
+// Beyond ~plan_timeout: the wait for thresh_p of the team and k_p = 20 iterations of
+// the next round (4 s unloaded, several times that on a loaded machine).
+constexpr double kLongestRound = kPlanTimeout + 20.0;
 constexpr double kAgreementWithin = 60.0;
 
 /// One progress line of explore_monitor.py: "t = 40 s  robot1 ground coverage ... driven 6.4 m ... round 3".
@@ -93,7 +100,12 @@ TEST(TeamMultimaster, SurvivesALinkCutAndAKilledRobot) {
     const Progress& before_cut = lastBefore(p, kCutStart);
     const Progress& after_cut = firstAfter(p, kCutEnd);
     EXPECT_GT(after_cut.driven - before_cut.driven, 1.0) << "stopped exploring while the link was down\n" << run.output;
-    EXPECT_GT(after_cut.round, before_cut.round) << "no new planning round while the link was down\n" << run.output;
+    double longest = 0.0;
+    for (size_t first = 0, k = 1; k < p.size(); ++k) {
+      if (p[k].round != p[first].round) first = k;
+      longest = std::max(longest, p[k].t - p[first].t);
+    }
+    EXPECT_LT(longest, kLongestRound) << "stayed in one planning round for " << longest << " s\n" << run.output;
 
     ASSERT_TRUE(r.count("link_restore_to_agreement_s")) << run.output;
     const double agreement = std::stod(r["link_restore_to_agreement_s"]);
