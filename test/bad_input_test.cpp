@@ -435,6 +435,36 @@ TEST(BadInput, MappingSurvivesAFloodOfBadClouds) {
   EXPECT_TRUE(goodCloudIsMapped()) << "after the flood";
 }
 
+TEST(BadInput, SemanticCloudSurvivesAFloodOfBadImages) {
+  ASSERT_TRUE(harness->connect());
+  const std::vector<std::string> counter = {"dropped images:", "encoding"};
+  const uint64_t before = harness->diagnostics_->countWith(kCloudNode, counter);
+  const std::string map = harness->mapState();
+  const size_t log_from = harness->rosout_->size();
+  // A synchronised triple whose depth image is bgr8: every one reaches the converter.
+  const ros::Time stamp = ros::Time::now();
+  Images bad = makeImages(stamp);
+  bad.depth.encoding = "bgr8";
+  bad.depth.step = 3 * bad.depth.width;
+  bad.depth.data.assign(bad.depth.step * bad.depth.height, 0);
+  harness->publishTf(stamp);
+  flood([&] {
+    bad.info.header.stamp = bad.labels.header.stamp = bad.depth.header.stamp += ros::Duration(0.001);
+    harness->info_pub_.publish(bad.info);
+    harness->labels_pub_.publish(bad.labels);
+    harness->depth_pub_.publish(bad.depth);
+  });
+  EXPECT_TRUE(waitFor([&] { return harness->diagnostics_->countWith(kCloudNode, counter) > before + 100; },
+                      kCountTimeout))
+      << "fewer than 100 of ~1000 flooded image triples were counted ("
+      << harness->diagnostics_->countWith(kCloudNode, counter) << " - " << before << ")";
+  EXPECT_LE(logLines(log_from, "encoding"), 4u) << "the drops are not throttled in the log";
+  EXPECT_TRUE(harness->mapState() == map) << "the flood changed the map";
+  const uint64_t version = harness->mapVersion();
+  publishImages([](Images&) {});
+  EXPECT_TRUE(waitFor([&] { return harness->mapVersion() > version; }, 5.0)) << "good images after the flood";
+}
+
 // --- roam/PathFollower --------------------------------------------------------------------
 
 const std::vector<std::pair<double, double>> kStraight = {{0.0, 0.0}, {1.0, 0.0}, {2.0, 0.0}};

@@ -2,6 +2,9 @@
 // outside the team, with this robot's own id, on another robot's topic, over the size
 // limit, or with an undecodable payload or plan are dropped with a warning and counted
 // in consensus_stats, while the node keeps running and still integrates a good map.
+// Maps it cannot trust (another resolution or K_s, fields that contradict the payload,
+// a payload that would inflate past ~max_map_decoded_bytes) and a 1 kHz flood of bad
+// plans change nothing, are counted on /diagnostics too, and are logged throttled.
 // A node with ~wait_for_alignment sends nothing and drops everything until its
 // `aligned` says true.
 #include <diagnostic_msgs/DiagnosticArray.h>
@@ -16,10 +19,13 @@
 #include <map>
 #include <mutex>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "ros_test_support.h"
 #include "semantic_octomap/map_codec.h"
 #include "semantic_octomap/morton.h"
+#include "semantic_octomap/ros/map_message.h"
 #include "semantic_octomap/ros/mapping_params.h"
 
 namespace {
@@ -49,22 +55,24 @@ class ConsensusNode : public ::testing::Test {
     spinner_.start();
   }
 
-  /// A full map message of `robot` holding voxels observed occupied with `label` in a box.
-  roam::SemanticOctomap mapMessage(const std::string& robot, double x0, uint16_t label) {
+  /// A full map message of `robot` holding voxels observed occupied with `label` in a
+  /// box of `edge` x `edge` m on the floor, `layers` voxels high; with `checkered` every
+  /// other voxel holds `other` instead, so that no eight siblings are pruned into one.
+  roam::SemanticOctomap mapMessage(const std::string& robot, double x0, uint16_t label, double edge = 1.0,
+                                   int layers = 1, uint16_t other = 0, bool checkered = false) {
     roam::SemanticOcTree tree(map_options_);
     std::vector<roam::VoxelObservation> batch;
-    for (double x = x0; x < x0 + 1.0; x += 0.2)
-      for (double y = 0.1; y < 1.0; y += 0.2) batch.push_back({roam::mortonCode(tree.coordToKey(x, y, 0.1)), label, false, {}});
+    const double r = map_options_.resolution;
+    int i = 0;
+    for (double x = x0; x < x0 + edge; x += r, ++i)
+      for (double y = r / 2; y < edge; y += r, ++i)
+        for (int z = 0; z < layers; ++z)
+          batch.push_back({roam::mortonCode(tree.coordToKey(x, y, (z + 0.5) * r)),
+                           checkered && (i + z) % 2 ? other : label, false, {}});
     tree.integrateObservations(batch);
-    roam::SemanticOctomap msg;
+    roam::SemanticOctomap msg =
+        roam::mapMessage(roam::MapCodec::encode(tree, roam::MapEncodeOptions()), map_options_, robot, 1);
     msg.header.frame_id = "world";
-    msg.robot_id = robot;
-    msg.map_version = 1;
-    msg.resolution = map_options_.resolution;
-    msg.num_stored_classes = static_cast<uint8_t>(map_options_.num_stored_classes);
-    msg.codec = roam::MapCodec::kName;
-    msg.data = roam::MapCodec::encode(tree, roam::MapEncodeOptions());
-    msg.uncompressed_size = roam::MapCodec::declaredBodySize(msg.data);
     return msg;
   }
 
@@ -164,6 +172,78 @@ TEST_F(ConsensusEdge, DropsBadMessagesWithAWarningAndKeepsRunning) {
   EXPECT_GT(std::stod(stat("phi_robot2").empty() ? "0" : stat("phi_robot2")), 0.0);
   EXPECT_TRUE(roam::test::waitFor([&] { return ledgers_ > ledgers; }, 5.0));
   EXPECT_EQ(stat("messages_dropped"), "6");
+}
+
+// Runs after DropsBadMessagesWithAWarningAndKeepsRunning (the same node): robot2's good
+// map is integrated, so every drop below must leave its phi and the time of its last
+// integration as they were.
+TEST_F(ConsensusEdge, DropsMapsItCannotTrustAndFloodsWithoutChangingTheTeamMap) {
+  roam::test::DiagnosticsRecord diagnostics(nh_);
+  const std::string node = "roam/Consensus: robot1";
+  ASSERT_TRUE(roam::test::waitFor([&] { return !stat("phi_robot2 stamp").empty(); }, 30.0));
+  ASSERT_TRUE(roam::test::waitFor([&] { return map_pub_.getNumSubscribers() > 0; }, 10.0));
+  const std::string phi = stat("phi_robot2"), phi_stamp = stat("phi_robot2 stamp");
+  const uint64_t dropped_before = std::stoull(stat("messages_dropped"));
+  ASSERT_TRUE(roam::test::waitFor([&] { return diagnostics.has(node); }, 10.0)) << "nothing on /diagnostics";
+  const uint64_t counted_before = diagnostics.countWith(node, {"dropped map from robot2"});
+
+  std::vector<std::pair<roam::SemanticOctomap, std::string>> bad;
+  roam::SemanticOctomap finer = mapMessage("robot2", 2.1, 3);
+  finer.resolution = map_options_.resolution / 2;
+  bad.push_back({finer, "a map of resolution"});
+  roam::SemanticOctomap other_ks = mapMessage("robot2", 2.1, 3);
+  other_ks.num_stored_classes = static_cast<uint8_t>(map_options_.num_stored_classes + 1);
+  bad.push_back({other_ks, "a map with K_s"});
+  roam::SemanticOctomap lying_size = mapMessage("robot2", 2.1, 3);
+  lying_size.uncompressed_size += 1;
+  bad.push_back({lying_size, "differs from the payload's declared"});
+  roam::SemanticOctomap lying_delta = mapMessage("robot2", 2.1, 3);
+  lying_delta.is_delta = true;
+  bad.push_back({lying_delta, "is_delta true differs from the payload"});
+  roam::SemanticOctomap truncated = mapMessage("robot2", 2.1, 3);
+  truncated.data.resize(truncated.data.size() - 7);
+  bad.push_back({truncated, "map message from 'robot2' dropped"});
+  // 12 x 12 m x 8 voxels of two classes in a checkerboard: about 29 k leaves that zstd
+  // packs below the 200 kB wire limit but that inflate past the test's 100 kB
+  // ~max_map_decoded_bytes.
+  roam::SemanticOctomap bomb = mapMessage("robot2", 2.1, 3, 12.0, 8, map_options_.palette.classes().front().id, true);
+  ASSERT_LT(bomb.data.size(), 200000u);
+  ASSERT_GT(bomb.uncompressed_size, 100000u);
+  bad.push_back({bomb, "exceeds the limit of 100000"});
+
+  for (const auto& [msg, warning] : bad) {
+    map_pub_.publish(msg);
+    EXPECT_TRUE(warned(warning)) << warning;
+  }
+  EXPECT_TRUE(roam::test::waitFor(
+      [&] { return std::stoull(stat("messages_dropped")) == dropped_before + bad.size(); }, 10.0));
+  EXPECT_TRUE(roam::test::waitFor(
+      [&] { return diagnostics.countWith(node, {"dropped map from robot2"}) == counted_before + bad.size(); }, 10.0));
+
+  // 1000 bad plans at 1 kHz: the subscriber's queue sheds most of them; those that get
+  // through are dropped, counted and logged once, and the node keeps its heartbeat.
+  roam::TeamPlanMessage plan;
+  plan.header.frame_id = "world";
+  plan.robot_id = "robot2";
+  plan.round = 1;
+  plan.robots = 3;
+  plan.horizon = 5;
+  plan.poses.resize(14);
+  const auto holds14 = [](const rosgraph_msgs::Log& m) { return m.msg.find("holds 14") != std::string::npos; };
+  const size_t warnings_before = log_.count(holds14);
+  ros::Rate kHz(1000.0);
+  for (int i = 0; i < 1000; ++i) {
+    plan_pub_.publish(plan);
+    kHz.sleep();
+  }
+  const int ledgers = ledgers_;
+  EXPECT_TRUE(roam::test::waitFor([&] { return ledgers_ > ledgers; }, 5.0)) << "the node stopped";
+  EXPECT_TRUE(roam::test::waitFor([&] { return diagnostics.countWith(node, {"dropped plan from robot2"}) > 5; }, 10.0));
+  const size_t warnings = log_.count(holds14) - warnings_before;
+  EXPECT_LE(warnings, 2u) << "the flood is not throttled";
+
+  EXPECT_EQ(stat("phi_robot2"), phi);
+  EXPECT_EQ(stat("phi_robot2 stamp"), phi_stamp);
 }
 
 TEST_F(ConsensusAlignment, SendsAndAcceptsNothingUntilAligned) {

@@ -1,6 +1,6 @@
 // libFuzzer target: a peer's map message as roam/Consensus takes it in (onPeerMap,
 // then onMapIntegrate), from the bytes of a serialized roam/SemanticOctomap: the
-// message gate, checkMapMsg, NeighbourMapBuffer::receive onto the peer's copy (a delta
+// message gate, checkMapMessage, NeighbourMapBuffer::receive onto the peer's copy (a delta
 // of version 2 applies to the version 1 the robot holds) and one MapConsensus
 // integration with the team map. A message the gate admits is either refused with
 // std::runtime_error or integrated, without a crash, a sanitizer report or another
@@ -47,7 +47,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const roam::MapMessage& base = peerVersion1();
   received.receive(*sender, base.version, base.payload.data(), base.payload.size());
   try {
-    roam::checkMapMsg(msg, options);
+    roam::checkMapMessage(msg, options);
     received.receive(*sender, msg.map_version, msg.data.data(), msg.data.size());
   } catch (const std::runtime_error&) {
     return 0;

@@ -82,27 +82,7 @@ std::vector<LedgerEntry> ledgerFromMsg(const roam::LedgerMessage& msg, int robot
 
 roam::SemanticOctomap mapToMsg(const MapMessage& map, const SemanticOcTreeOptions& options,
                                const std::string& robot_id) {
-  roam::SemanticOctomap msg;
-  msg.robot_id = robot_id;
-  msg.map_version = map.version;
-  msg.resolution = options.resolution;
-  msg.num_stored_classes = static_cast<uint8_t>(options.num_stored_classes);
-  msg.codec = MapCodec::kName;
-  msg.is_delta = map.delta;
-  msg.data = map.payload;
-  msg.uncompressed_size = MapCodec::declaredBodySize(msg.data);
-  return msg;
-}
-
-void checkMapMsg(const roam::SemanticOctomap& msg, const SemanticOcTreeOptions& options) {
-  if (msg.codec != MapCodec::kName)
-    throw std::runtime_error("a map in codec '" + msg.codec + "', expected '" + MapCodec::kName + "'");
-  if (!(std::fabs(msg.resolution - options.resolution) < 1e-9))
-    throw std::runtime_error("a map of resolution " + std::to_string(msg.resolution) + " m, expected " +
-                             std::to_string(options.resolution) + " m");
-  if (msg.num_stored_classes != options.num_stored_classes)
-    throw std::runtime_error("a map with K_s = " + std::to_string(msg.num_stored_classes) + ", expected " +
-                             std::to_string(options.num_stored_classes));
+  return mapMessage(map.payload, options, robot_id, map.version);
 }
 
 }  // namespace roam

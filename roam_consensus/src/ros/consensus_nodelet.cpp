@@ -47,6 +47,7 @@
 #include "semantic_octomap/grid_projection.h"
 #include "semantic_octomap/map_codec.h"
 #include "semantic_octomap/map_file.h"
+#include "semantic_octomap/ros/input_diagnostics.h"
 #include "semantic_octomap/ros/mapping_params.h"
 #include "semantic_octomap/ros/param_checks.h"
 #include "semantic_octomap/ros/reason_throttle.h"
@@ -96,7 +97,9 @@ class ConsensusNodelet : public nodelet::Nodelet {
     gate_ = std::make_unique<MessageGate>(options_.robots, options_.self);
     consensus_ = std::make_unique<MapConsensus>(options_.map, map_options_, graph, options_.self);
     sender_ = std::make_unique<MapSender>(map_options_, options_.sender);
-    received_ = std::make_unique<NeighbourMapBuffer>(map_options_);
+    MapDecodeLimits decode_limits;
+    decode_limits.max_body_bytes = options_.max_map_decoded_bytes;
+    received_ = std::make_unique<NeighbourMapBuffer>(map_options_, decode_limits);
     exchanged_ = std::make_unique<SemanticOcTree>(map_options_);
     planner_ = std::make_unique<TeamPlanConsensus>(options_.plan, graph, options_.self, options_.horizon);
     const double now = clock();
@@ -112,7 +115,8 @@ class ConsensusNodelet : public nodelet::Nodelet {
     team_poses_.resize(team_size);
     phi_.assign(team_size, std::nullopt);
 
-    own_map_ = std::make_unique<SemanticMapSource>(nh, map_topic_, map_options_);
+    diagnostics_ = std::make_unique<InputDiagnostics>(nh, "roam/Consensus", options_.robot_id, 5.0);
+    own_map_ = std::make_unique<SemanticMapSource>(nh, map_topic_, map_options_, diagnostics_.get());
     team_map_ = std::make_shared<SharedSemanticMap>(std::make_unique<SemanticOcTree>(map_options_));
     team_map_name_ = nh.resolveName("team_octomap");
     SharedMapDirectory::instance().offer(team_map_name_, team_map_);
@@ -207,8 +211,10 @@ class ConsensusNodelet : public nodelet::Nodelet {
     return sender;
   }
 
+  /// Every drop is counted twice: in the gate (consensus_stats) and on /diagnostics per
+  /// input "<kind> from <robot>", which also throttles the log per reason.
   void warnDropped(const char* kind, const std::string& topic_robot) {
-    if (log_throttle_.shouldLog(std::string(kind) + topic_robot + gate_->lastKind()))
+    if (diagnostics_->dropped(std::string(kind) + " from " + topic_robot, gate_->lastKind()))
       NODELET_WARN("%s message on the topic of '%s' dropped: %s (%llu messages dropped so far)", kind,
                    topic_robot.c_str(), gate_->lastReason().c_str(),
                    static_cast<unsigned long long>(gate_->dropped()));
@@ -216,7 +222,7 @@ class ConsensusNodelet : public nodelet::Nodelet {
 
   void rejectAdmitted(const char* kind, const std::string& topic_robot, const std::string& why) {
     gate_->reject(std::string("bad ") + kind);
-    if (log_throttle_.shouldLog(std::string(kind) + topic_robot + "bad"))
+    if (diagnostics_->dropped(std::string(kind) + " from " + topic_robot, why))
       NODELET_WARN("%s message from '%s' dropped: %s (%llu messages dropped so far)", kind, topic_robot.c_str(),
                    why.c_str(), static_cast<unsigned long long>(gate_->dropped()));
   }
@@ -236,6 +242,7 @@ class ConsensusNodelet : public nodelet::Nodelet {
     if (!sender) return;
     try {
       use(*sender);
+      diagnostics_->accepted(std::string(kind) + " from " + topic_robot);
     } catch (const std::exception& e) {
       rejectAdmitted(kind, topic_robot, e.what());
     }
@@ -243,7 +250,7 @@ class ConsensusNodelet : public nodelet::Nodelet {
 
   void onPeerMap(const std::string& topic_robot, const roam::SemanticOctomap& msg) {
     receive("map", topic_robot, msg, options_.max_map_bytes, [&](int j) {
-      checkMapMsg(msg, map_options_);
+      checkMapMessage(msg, map_options_);
       received_->receive(j, msg.map_version, msg.data.data(), msg.data.size());
     });
   }
@@ -587,6 +594,7 @@ class ConsensusNodelet : public nodelet::Nodelet {
   bool row_tracked_ = false;  ///< a row is being driven (not looking around)
   bool aligned_ = true;       ///< the world frame is known (always, without ~wait_for_alignment)
   ReasonThrottle log_throttle_{5.0};
+  std::unique_ptr<InputDiagnostics> diagnostics_;
 
   // ROS
   std::unique_ptr<SemanticMapSource> own_map_;

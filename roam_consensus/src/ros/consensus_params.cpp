@@ -114,6 +114,7 @@ ConsensusNodeOptions consensusOptionsFromRos(const ros::NodeHandle& nh, const st
   o.row.done_fraction = nonNegativeParam(nh, "row_done_fraction", o.row.done_fraction);
   if (o.row.done_fraction >= 1.0) badParam("row_done_fraction", "must be below 1");
   o.max_map_bytes = bytesParam(nh, "max_map_bytes", o.max_map_bytes);
+  o.max_map_decoded_bytes = bytesParam(nh, "max_map_decoded_bytes", o.max_map_decoded_bytes);
   o.max_message_bytes = bytesParam(nh, "max_message_bytes", o.max_message_bytes);
   nh.param("peer_prefix", o.peer_prefix, o.peer_prefix);
   nh.param("world_frame", o.world_frame, o.world_frame);

@@ -142,6 +142,7 @@ MappingParams MappingParams::fromRos(const ros::NodeHandle& nh) {
   nh.param("load_on_start", p.load_on_start, p.load_on_start);
   nh.param("save_on_shutdown", p.save_on_shutdown, p.save_on_shutdown);
   p.autosave_period = nonNegativeParam(nh, "autosave_period", p.autosave_period);
+  p.trim_heap_period = nonNegativeParam(nh, "trim_heap_period", p.trim_heap_period);
   if (p.map_file.empty() && (p.load_on_start || p.save_on_shutdown || p.autosave_period > 0.0))
     badParam("map_file", "must name a file for ~load_on_start, ~save_on_shutdown or ~autosave_period");
   if (p.queue_size < 1) badParam("queue_size", "must be at least 1");

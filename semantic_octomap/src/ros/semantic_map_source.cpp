@@ -4,6 +4,7 @@
 #include <exception>
 
 #include "semantic_octomap/map_codec.h"
+#include "semantic_octomap/ros/map_message.h"
 
 namespace roam {
 
@@ -40,11 +41,7 @@ bool SemanticMapSource::shared() {
 
 void SemanticMapSource::onMap(const roam::SemanticOctomapConstPtr& msg) {
   try {
-    if (msg->codec != MapCodec::kName)
-      throw std::runtime_error("codec '" + msg->codec + "', expected '" + MapCodec::kName + "'");
-    if (!(std::fabs(msg->resolution - options_.resolution) < 1e-9))
-      throw std::runtime_error("resolution " + std::to_string(msg->resolution) + " m, expected " +
-                               std::to_string(options_.resolution) + " m (the mapper's ~resolution)");
+    checkMapMessage(*msg, options_);
     const MapCodec::Decoded decoded = MapCodec::decode(msg->data);
     std::lock_guard<std::mutex> lock(mutex_);
     if (shared_) return;

@@ -20,6 +20,8 @@
 #include <tf2_ros/transform_listener.h>
 #include <visualization_msgs/MarkerArray.h>
 
+#include <malloc.h>
+
 #include <cstdio>
 #include <deque>
 #include <fstream>
@@ -28,6 +30,7 @@
 
 #include "semantic_octomap/map_codec.h"
 #include "semantic_octomap/map_file.h"
+#include "semantic_octomap/ros/map_message.h"
 #include "semantic_octomap/map_statistics.h"
 #include "semantic_octomap/occupied_cells.h"
 #include "semantic_octomap/shared_semantic_map.h"
@@ -102,6 +105,9 @@ class SemanticMappingNodelet : public nodelet::Nodelet {
         }
         saveToMapFile("autosave");
       });
+    if (params_.trim_heap_period > 0.0)
+      trim_timer_ = nh.createWallTimer(ros::WallDuration(params_.trim_heap_period),
+                                       [](const ros::WallTimerEvent&) { malloc_trim(0); });
     NODELET_INFO("semantic mapping of '%s' in frame '%s': %.2f m voxels, %d classes, K_s = %d, %s insertion",
                  params_.robot_id.c_str(), params_.world_frame.c_str(), params_.map.resolution,
                  params_.map.palette.size(), params_.map.num_stored_classes,
@@ -278,19 +284,12 @@ class SemanticMappingNodelet : public nodelet::Nodelet {
   }
 
   roam::SemanticOctomap mapMessage(const SemanticOcTree& tree, const ros::Time& stamp) const {
-    roam::SemanticOctomap msg;
-    msg.header.stamp = stamp;
-    msg.header.frame_id = params_.world_frame;
-    msg.robot_id = params_.robot_id;
-    msg.map_version = stats_.map_version;
-    msg.resolution = tree.getResolution();
-    msg.num_stored_classes = static_cast<uint8_t>(tree.model().num_stored_classes);
-    msg.codec = MapCodec::kName;
-    msg.is_delta = false;
     MapEncodeOptions options;
     options.compress = params_.compress_map;
-    msg.data = MapCodec::encode(tree, options);
-    msg.uncompressed_size = MapCodec::declaredBodySize(msg.data);
+    roam::SemanticOctomap msg =
+        roam::mapMessage(MapCodec::encode(tree, options), tree.options(), params_.robot_id, stats_.map_version);
+    msg.header.stamp = stamp;
+    msg.header.frame_id = params_.world_frame;
     return msg;
   }
 
@@ -473,7 +472,7 @@ class SemanticMappingNodelet : public nodelet::Nodelet {
   ros::Subscriber cloud_sub_;
   ros::Publisher map_pub_, markers_pub_, grid_pub_, stats_pub_;
   std::vector<ros::ServiceServer> services_;
-  ros::WallTimer tf_timer_, publish_timer_, autosave_timer_;
+  ros::WallTimer tf_timer_, publish_timer_, autosave_timer_, trim_timer_;
   roam::MapStats stats_;
   std::unique_ptr<InputDiagnostics> diagnostics_;
   ros::Time last_stamp_;  ///< of the newest cloud inserted: older ones are late, or the clock went back

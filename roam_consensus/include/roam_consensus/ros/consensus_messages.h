@@ -18,6 +18,7 @@
 #include "roam_consensus/ledger.h"
 #include "roam_consensus/map_sender.h"
 #include "roam_consensus/team_plan.h"
+#include "semantic_octomap/ros/map_message.h"
 #include "semantic_octomap/semantic_octree.h"
 
 namespace roam {
@@ -39,8 +40,6 @@ std::vector<LedgerEntry> ledgerFromMsg(const roam::LedgerMessage& msg, int robot
 /// A MapSender message of a `tree`-shaped map as roam/SemanticOctomap.
 roam::SemanticOctomap mapToMsg(const MapMessage& map, const SemanticOcTreeOptions& options,
                                const std::string& robot_id);
-/// Throws std::runtime_error when a map message's codec or map parameters differ from `options`.
-void checkMapMsg(const roam::SemanticOctomap& msg, const SemanticOcTreeOptions& options);
 
 }  // namespace roam
 

@@ -42,6 +42,9 @@ struct ConsensusNodeOptions {
   /// it still drives (~row_view_range, ~row_done_fraction).
   RowProgressOptions row;
   size_t max_map_bytes = 8u << 20;     ///< larger map messages are dropped
+  /// Map messages whose payload would decompress to more are dropped before anything
+  /// is inflated (no decompression bombs; a 50 m village team map is ~10 MB).
+  size_t max_map_decoded_bytes = 64u << 20;
   size_t max_message_bytes = 64u << 10;  ///< larger plan, ledger and pose messages are dropped
   std::string peer_prefix = "/";       ///< peer j's topics are <peer_prefix><j>/roam/...
   std::string world_frame = "world";
@@ -59,7 +62,7 @@ struct ConsensusNodeOptions {
 /// ~plan_consensus_step, ~plan_gradient_step, ~overlap_weight, ~overlap_distance,
 /// ~gamma, ~plan_iterations, ~plan_max_step, ~horizon, ~ready_fraction,
 /// ~silence_timeout, ~map_publish_period, ~map_integrate_period, ~plan_publish_period,
-/// ~plan_iteration_period, ~plan_timeout, ~frontier_separation, ~row_view_range, ~row_done_fraction, ~max_map_bytes, ~max_message_bytes,
+/// ~plan_iteration_period, ~plan_timeout, ~frontier_separation, ~row_view_range, ~row_done_fraction, ~max_map_bytes, ~max_map_decoded_bytes, ~max_message_bytes,
 /// ~peer_prefix, ~world_frame, ~base_frame, ~camera_frame, ~wait_for_alignment,
 /// ~alignment_topic. Throws
 /// std::invalid_argument naming the parameter. `ns_robot_id`: the default robot id.

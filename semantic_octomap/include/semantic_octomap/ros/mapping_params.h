@@ -31,13 +31,19 @@ struct MappingParams {
   bool load_on_start = false;
   bool save_on_shutdown = false;
   double autosave_period = 0.0;
+  /// [s] ~trim_heap_period: this often the process's free heap pages go back to the
+  /// system (glibc malloc_trim), 0: never. Map messages, decoded neighbour maps and
+  /// planning grids of every nodelet in the manager are freed into glibc's per-thread
+  /// arenas, which keep the pages: the manager's RSS then creeps up though its live heap
+  /// is flat (heaptrack over 10 min of a team run: 30 MB live of 100 MB RSS).
+  double trim_heap_period = 10.0;
 
   /// Reads ~world_frame, ~robot_id, ~resolution, ~num_stored_classes,
   /// ~insertion_mode, ~max_range, ~sensor_model/{prob_hit, prob_miss,
   /// label_confidence, clamp_min, clamp_max, prior_occupancy}, ~classes, ~traversable_classes,
   /// ~projection_min_z, ~projection_max_z, ~marker_colour, ~publish_rate,
   /// ~tf_timeout, ~compress_map, ~queue_size, ~map_file, ~load_on_start,
-  /// ~save_on_shutdown, ~autosave_period. Throws std::invalid_argument naming the
+  /// ~save_on_shutdown, ~autosave_period, ~trim_heap_period. Throws std::invalid_argument naming the
   /// parameter when one is malformed or out of range.
   static MappingParams fromRos(const ros::NodeHandle& private_nh);
 };
