@@ -147,6 +147,25 @@ TEST_F(AlignerInputsTest, BadInputIsLoggedAndDroppedAndGoodInputStillAligns) {
     EXPECT_TRUE(waitFor([&] { return diagnostics_.countWith(node, counter) > 0; }, 3.0))
         << "no counter with '" << counter.back() << "' in " << node << " on /diagnostics";
 
+  // A 1 kHz flood of images of the wrong size for a second: counted, logged a few times
+  // only (~log_period), and the aligner still aligns from the good images below.
+  const std::vector<std::string> wrong_size = {"dropped image:", "image is #x#"};
+  const uint64_t before = diagnostics_.countWith(node, wrong_size);
+  const auto wrong_size_logged = [](const rosgraph_msgs::Log& m) {
+    return m.name.find("robot4") != std::string::npos && m.msg.find("image is 320x240") != std::string::npos;
+  };
+  const size_t logged_before = rosout_.count(wrong_size_logged);
+  const sensor_msgs::ImagePtr small = blank("rgb8", 320, 240, 3);
+  ros::WallRate kHz(1000.0);
+  for (int i = 0; i < 1000; ++i) {
+    image_pub_.publish(small);
+    kHz.sleep();
+  }
+  EXPECT_TRUE(waitFor([&] { return diagnostics_.countWith(node, wrong_size) > before + 100; }, 3.0))
+      << "fewer than 100 of 1000 flooded images were counted";
+  EXPECT_LE(rosout_.count(wrong_size_logged) - logged_before, 3u) << "the flood is not throttled in the log";
+  EXPECT_FALSE(aligned_);
+
   // Now the camera's pose in odom, and N = 2 images: aligned at the true offset.
   tf2_ros::StaticTransformBroadcaster static_tf;
   geometry_msgs::TransformStamped odom_T_camera = tf2::eigenToTransform(world_T_odom.inverse() * world_T_camera);

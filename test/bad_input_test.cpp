@@ -307,6 +307,24 @@ size_t logLines(size_t from, const std::string& text) {
   });
 }
 
+/// `input` sent at 1 kHz for a second: most of ~1000 are counted (the rest shed by the
+/// subscriber's queue), the log names the problem (`log_text`) a few times only, and the
+/// flood changes nothing.
+void expectFloodCountedAndHarmless(const BadInput& input, const std::string& log_text) {
+  SCOPED_TRACE(input.what);
+  roam::test::DiagnosticsRecord& diagnostics = *harness->diagnostics_;
+  const uint64_t before = diagnostics.countWith(input.node, input.counter);
+  const std::string state = input.state();
+  ASSERT_NE(state, "") << "no state to compare before " << input.what;
+  const size_t log_from = harness->rosout_->size();
+  flood(input.publish);
+  EXPECT_TRUE(waitFor([&] { return diagnostics.countWith(input.node, input.counter) > before + 100; }, kCountTimeout))
+      << "fewer than 100 of ~1000 were counted (" << diagnostics.countWith(input.node, input.counter) << " - "
+      << before << ")";
+  EXPECT_LE(logLines(log_from, log_text), 4u) << "the drops are not throttled in the log";
+  EXPECT_TRUE(input.state() == state) << "the flood changed what it must not";
+}
+
 // --- roam/SemanticCloud and roam/SemanticMapping ---------------------------------------
 
 /// The stamp of the last cloud goodCloudIsMapped() sent.
@@ -421,26 +439,16 @@ TEST(BadInput, MappingCountsDropsKeepsTheMapAndMapsOn) {
 
 TEST(BadInput, MappingSurvivesAFloodOfBadClouds) {
   ASSERT_TRUE(harness->connect());
-  const std::string counter = "dropped semantic_cloud: the cloud has no 'label' field";
-  const uint64_t before = harness->diagnostics_->count(kMappingNode, counter);
-  const std::string map = harness->mapState();
-  const size_t log_from = harness->rosout_->size();
   const sensor_msgs::PointCloud2 bad = makeCloud(wallPoints(), kWall, "robot1/camera", ros::Time::now(), false);
-  flood([&] { harness->cloud_pub_.publish(bad); });
-  EXPECT_TRUE(harness->diagnostics_->waitAbove(kMappingNode, counter, before + 100, kCountTimeout))
-      << "fewer than 100 of ~1000 flooded clouds were counted (" << harness->diagnostics_->count(kMappingNode, counter)
-      << " - " << before << ")";
-  EXPECT_LE(logLines(log_from, "has no 'label' field"), 4u) << "the drops are not throttled in the log";
-  EXPECT_TRUE(harness->mapState() == map) << "the flood changed the map";
+  expectFloodCountedAndHarmless({"clouds without labels", kMappingNode,
+                                 {"dropped semantic_cloud: the cloud has no 'label' field"},
+                                 [&] { harness->cloud_pub_.publish(bad); }, [] { return harness->mapState(); }},
+                                "has no 'label' field");
   EXPECT_TRUE(goodCloudIsMapped()) << "after the flood";
 }
 
 TEST(BadInput, SemanticCloudSurvivesAFloodOfBadImages) {
   ASSERT_TRUE(harness->connect());
-  const std::vector<std::string> counter = {"dropped images:", "encoding"};
-  const uint64_t before = harness->diagnostics_->countWith(kCloudNode, counter);
-  const std::string map = harness->mapState();
-  const size_t log_from = harness->rosout_->size();
   // A synchronised triple whose depth image is bgr8: every one reaches the converter.
   const ros::Time stamp = ros::Time::now();
   Images bad = makeImages(stamp);
@@ -448,18 +456,16 @@ TEST(BadInput, SemanticCloudSurvivesAFloodOfBadImages) {
   bad.depth.step = 3 * bad.depth.width;
   bad.depth.data.assign(bad.depth.step * bad.depth.height, 0);
   harness->publishTf(stamp);
-  flood([&] {
-    bad.info.header.stamp = bad.labels.header.stamp = bad.depth.header.stamp += ros::Duration(0.001);
-    harness->info_pub_.publish(bad.info);
-    harness->labels_pub_.publish(bad.labels);
-    harness->depth_pub_.publish(bad.depth);
-  });
-  EXPECT_TRUE(waitFor([&] { return harness->diagnostics_->countWith(kCloudNode, counter) > before + 100; },
-                      kCountTimeout))
-      << "fewer than 100 of ~1000 flooded image triples were counted ("
-      << harness->diagnostics_->countWith(kCloudNode, counter) << " - " << before << ")";
-  EXPECT_LE(logLines(log_from, "encoding"), 4u) << "the drops are not throttled in the log";
-  EXPECT_TRUE(harness->mapState() == map) << "the flood changed the map";
+  expectFloodCountedAndHarmless({"depth images in bgr8", kCloudNode, {"dropped images:", "encoding"},
+                                 [&] {
+                                   bad.info.header.stamp = bad.labels.header.stamp = bad.depth.header.stamp +=
+                                       ros::Duration(0.001);
+                                   harness->info_pub_.publish(bad.info);
+                                   harness->labels_pub_.publish(bad.labels);
+                                   harness->depth_pub_.publish(bad.depth);
+                                 },
+                                 [] { return harness->mapState(); }},
+                                "encoding");
   const uint64_t version = harness->mapVersion();
   publishImages([](Images&) {});
   EXPECT_TRUE(waitFor([&] { return harness->mapVersion() > version; }, 5.0)) << "good images after the flood";
@@ -527,14 +533,11 @@ TEST(BadInput, FollowerCountsBadPathsAndGridsAndFollowsOn) {
 
 TEST(BadInput, FollowerSurvivesAFloodOfBadPaths) {
   ASSERT_TRUE(harness->connect());
-  const std::string counter = "dropped planned_path: frame not ~world_frame";
-  const uint64_t before = harness->diagnostics_->count(kFollowerNode, counter);
-  const std::string follows = harness->followerState();
   const nav_msgs::Path bad = makePath(kStraight, "nowhere", ros::Time::now() + ros::Duration(10.0));
-  flood([&] { harness->path_pub_.publish(bad); });
-  EXPECT_TRUE(harness->diagnostics_->waitAbove(kFollowerNode, counter, before + 100, kCountTimeout))
-      << "fewer than 100 of ~1000 flooded paths were counted";
-  EXPECT_EQ(harness->followerState(), follows) << "the flood changed the path followed";
+  expectFloodCountedAndHarmless({"paths in an unknown frame", kFollowerNode,
+                                 {"dropped planned_path: frame not ~world_frame"},
+                                 [&] { harness->path_pub_.publish(bad); }, [] { return harness->followerState(); }},
+                                "planned_path dropped");
   EXPECT_TRUE(followerTakes(makePath(kStraight, "world", ros::Time::now() + ros::Duration(11.0)),
                             roam::FollowerStatus::FOLLOWING))
       << "after the flood";
@@ -567,6 +570,7 @@ TEST(BadInput, PlannerCountsBadFollowerContactsAndAnswers) {
        status("world", std::numeric_limits<double>::quiet_NaN()), answers},
   };
   for (const BadInput& input : inputs) expectCountedAndHarmless(input);
+  expectFloodCountedAndHarmless(inputs[1], "not finite");
 }
 
 // --- roam/ViewpointOptimizer --------------------------------------------------------------
@@ -584,6 +588,7 @@ TEST(BadInput, OptimizerCountsBadFrontierPathsAndAnswersGoodOnes) {
        [nan_pose] { harness->frontier_pub_.publish(nan_pose); }, answer},
   };
   for (const BadInput& input : inputs) expectCountedAndHarmless(input);
+  expectFloodCountedAndHarmless(inputs[0], "frontier path dropped");
   const nav_msgs::Path good = makePath(kStraight, "world", ros::Time::now() + ros::Duration(22.0));
   harness->frontier_pub_.publish(good);
   EXPECT_TRUE(waitFor([&] { return harness->optimizerAnswer() == good.header.stamp; }, 10.0))

@@ -15,7 +15,8 @@ uint8 num_stored_classes
 string codec
 # false: data holds the full map; true: only the voxels changed since a previous version.
 bool is_delta
-# Size in bytes of the payload after decompression (0 when data is not compressed).
+# The body size the payload's codec header declares (its size after decompression);
+# receivers drop a message where the two differ.
 uint32 uncompressed_size
 # The encoded (possibly compressed) tree, in the format named by codec.
 uint8[] data
