@@ -77,6 +77,8 @@ add_library(roam_semantic_octomap_ros
   src/ros/cloud_conversion.cpp
   src/ros/mapping_params.cpp
   src/ros/map_message.cpp
+  src/ros/save_map_answer.cpp
+  src/ros/heap_trimmer.cpp
   src/ros/semantic_map_source.cpp
   src/ros/param_checks.cpp
   src/ros/input_diagnostics.cpp

@@ -48,6 +48,7 @@
 #include "semantic_octomap/map_codec.h"
 #include "semantic_octomap/map_file.h"
 #include "semantic_octomap/ros/input_diagnostics.h"
+#include "semantic_octomap/ros/save_map_answer.h"
 #include "semantic_octomap/ros/mapping_params.h"
 #include "semantic_octomap/ros/param_checks.h"
 #include "semantic_octomap/ros/reason_throttle.h"
@@ -469,22 +470,16 @@ class ConsensusNodelet : public nodelet::Nodelet {
   /// ~save_team_map: the team map (.ot, written atomically), as the mapper's save_map
   /// writes the robot's own.
   bool onSaveTeamMap(roam::SaveMap::Request& req, roam::SaveMap::Response& res) {
-    try {
+    const auto save = [this](const std::string& path) {
       size_t leaves = 0;
       const std::string bytes = team_map_->read([&](const SemanticOcTree& team) {
         leaves = team.getNumLeafNodes();
         return mapFileBytes(team);
       });
-      writeFileAtomically(req.path, bytes);
-      res.success = true;
-      res.message = "saved " + std::to_string(leaves) + " leaves of the team map to '" + req.path + "'";
-      NODELET_INFO("save_team_map: %s", res.message.c_str());
-    } catch (const std::runtime_error& e) {
-      res.success = false;
-      res.message = e.what();
-      NODELET_ERROR("save_team_map: %s", res.message.c_str());
-    }
-    return true;
+      writeFileAtomically(path, bytes);
+      return leaves;
+    };
+    return answerSaveMap(getName(), "save_team_map", "of the team map", req.path, save, res);
   }
 
   /// A subscriber that (re)connects holds no copy of our map: a robot that joined or

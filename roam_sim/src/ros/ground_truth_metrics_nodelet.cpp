@@ -30,6 +30,7 @@
 #include "roam_sim/metrics_csv.h"
 #include "roam_sim/ros/world_params.h"
 #include "semantic_octomap/map_codec.h"
+#include "semantic_octomap/ros/heap_trimmer.h"
 #include "semantic_octomap/ros/mapping_params.h"
 #include "semantic_octomap/ros/input_diagnostics.h"
 #include "semantic_octomap/ros/reason_throttle.h"
@@ -192,6 +193,7 @@ class GroundTruthMetricsNodelet : public nodelet::Nodelet {
             robots_[i].newest = msg;
           });
     }
+    if (trim_heap_period_ > 0.0) heap_trimmer_ = std::make_unique<HeapTrimmer>(nh, trim_heap_period_);
     write_csv_ = pnh.advertiseService("write_csv", &GroundTruthMetricsNodelet::onWriteCsv, this);
     timer_ = getMTNodeHandle().createWallTimer(ros::WallDuration(period_), &GroundTruthMetricsNodelet::onTimer, this);
     const Eigen::Vector3d& lo = options_.min_corner;
@@ -211,6 +213,7 @@ class GroundTruthMetricsNodelet : public nodelet::Nodelet {
       robots_.back().id = id;
     }
     period_ = positiveParam(pnh, "period", period_);
+    trim_heap_period_ = nonNegativeParam(pnh, "trim_heap_period", trim_heap_period_);
     // A team scores its robots' team maps (roam/Consensus: team_octomap).
     pnh.param("map_topic", map_topic_, map_topic_);
 
@@ -324,6 +327,7 @@ class GroundTruthMetricsNodelet : public nodelet::Nodelet {
   // parameters
   ClassPalette palette_;
   double period_ = 5.0;  ///< [s]
+  double trim_heap_period_ = 5.0;  ///< [s] ~trim_heap_period (HeapTrimmer; 0: glibc's defaults)
   std::string map_topic_ = "semantic_octomap";  ///< each robot's map, relative to <id>/
   sim::MetricsOptions options_;
   std::unique_ptr<const sim::VoxelWorld> world_;
@@ -341,6 +345,7 @@ class GroundTruthMetricsNodelet : public nodelet::Nodelet {
   // ROS
   ros::ServiceServer write_csv_;
   ros::WallTimer timer_;
+  std::unique_ptr<HeapTrimmer> heap_trimmer_;
 };
 
 }  // namespace roam

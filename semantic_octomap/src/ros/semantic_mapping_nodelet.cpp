@@ -20,8 +20,6 @@
 #include <tf2_ros/transform_listener.h>
 #include <visualization_msgs/MarkerArray.h>
 
-#include <malloc.h>
-
 #include <cstdio>
 #include <deque>
 #include <fstream>
@@ -30,7 +28,9 @@
 
 #include "semantic_octomap/map_codec.h"
 #include "semantic_octomap/map_file.h"
+#include "semantic_octomap/ros/heap_trimmer.h"
 #include "semantic_octomap/ros/map_message.h"
+#include "semantic_octomap/ros/save_map_answer.h"
 #include "semantic_octomap/map_statistics.h"
 #include "semantic_octomap/occupied_cells.h"
 #include "semantic_octomap/shared_semantic_map.h"
@@ -105,9 +105,7 @@ class SemanticMappingNodelet : public nodelet::Nodelet {
         }
         saveToMapFile("autosave");
       });
-    if (params_.trim_heap_period > 0.0)
-      trim_timer_ = nh.createWallTimer(ros::WallDuration(params_.trim_heap_period),
-                                       [](const ros::WallTimerEvent&) { malloc_trim(0); });
+    if (params_.trim_heap_period > 0.0) heap_trimmer_ = std::make_unique<HeapTrimmer>(nh, params_.trim_heap_period);
     NODELET_INFO("semantic mapping of '%s' in frame '%s': %.2f m voxels, %d classes, K_s = %d, %s insertion",
                  params_.robot_id.c_str(), params_.world_frame.c_str(), params_.map.resolution,
                  params_.map.palette.size(), params_.map.num_stored_classes,
@@ -375,17 +373,8 @@ class SemanticMappingNodelet : public nodelet::Nodelet {
   }
 
   bool onSave(roam::SaveMap::Request& req, roam::SaveMap::Response& res) {
-    try {
-      const size_t leaves = save(req.path);
-      res.success = true;
-      res.message = "saved " + std::to_string(leaves) + " leaves to '" + req.path + "'";
-      NODELET_INFO("save_map: %s", res.message.c_str());
-    } catch (const std::runtime_error& e) {
-      res.success = false;
-      res.message = e.what();
-      NODELET_ERROR("save_map: %s", res.message.c_str());
-    }
-    return true;
+    return answerSaveMap(getName(), "save_map", "", req.path, [this](const std::string& path) { return save(path); },
+                         res);
   }
 
   /// Saves the map atomically (writeFileAtomically), mapping on while the file is
@@ -472,7 +461,8 @@ class SemanticMappingNodelet : public nodelet::Nodelet {
   ros::Subscriber cloud_sub_;
   ros::Publisher map_pub_, markers_pub_, grid_pub_, stats_pub_;
   std::vector<ros::ServiceServer> services_;
-  ros::WallTimer tf_timer_, publish_timer_, autosave_timer_, trim_timer_;
+  ros::WallTimer tf_timer_, publish_timer_, autosave_timer_;
+  std::unique_ptr<HeapTrimmer> heap_trimmer_;
   roam::MapStats stats_;
   std::unique_ptr<InputDiagnostics> diagnostics_;
   ros::Time last_stamp_;  ///< of the newest cloud inserted: older ones are late, or the clock went back

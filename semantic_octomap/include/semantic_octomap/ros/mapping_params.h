@@ -31,12 +31,9 @@ struct MappingParams {
   bool load_on_start = false;
   bool save_on_shutdown = false;
   double autosave_period = 0.0;
-  /// [s] ~trim_heap_period: this often the process's free heap pages go back to the
-  /// system (glibc malloc_trim), 0: never. Map messages, decoded neighbour maps and
-  /// planning grids of every nodelet in the manager are freed into glibc's per-thread
-  /// arenas, which keep the pages: the manager's RSS then creeps up though its live heap
-  /// is flat (heaptrack over 10 min of a team run: 30 MB live of 100 MB RSS).
-  double trim_heap_period = 10.0;
+  /// [s] ~trim_heap_period: the manager's freed heap goes back to the system (HeapTrimmer:
+  /// big buffers at once, the rest this often), 0: glibc's defaults.
+  double trim_heap_period = 5.0;
 
   /// Reads ~world_frame, ~robot_id, ~resolution, ~num_stored_classes,
   /// ~insertion_mode, ~max_range, ~sensor_model/{prob_hit, prob_miss,

@@ -1,0 +1,13 @@
+#include "semantic_octomap/ros/heap_trimmer.h"
+
+#include <malloc.h>
+
+namespace roam {
+
+HeapTrimmer::HeapTrimmer(ros::NodeHandle nh, double period_s) {
+  // A fixed threshold also switches glibc's dynamic adjustment off.
+  mallopt(M_MMAP_THRESHOLD, kMmapThreshold);
+  timer_ = nh.createWallTimer(ros::WallDuration(period_s), [](const ros::WallTimerEvent&) { malloc_trim(0); });
+}
+
+}  // namespace roam
