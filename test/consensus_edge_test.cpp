@@ -76,6 +76,18 @@ class ConsensusNode : public ::testing::Test {
     return msg;
   }
 
+  /// A plan of robot2 that declares 3 robots x 5 poses but holds 14.
+  static roam::TeamPlanMessage planOf14Poses() {
+    roam::TeamPlanMessage plan;
+    plan.header.frame_id = "world";
+    plan.robot_id = "robot2";
+    plan.round = 1;
+    plan.robots = 3;
+    plan.horizon = 5;
+    plan.poses.resize(14);
+    return plan;
+  }
+
   std::string stat(const std::string& key) {
     std::lock_guard<std::mutex> lock(mutex_);
     const auto it = stats_.find(key);
@@ -152,13 +164,7 @@ TEST_F(ConsensusEdge, DropsBadMessagesWithAWarningAndKeepsRunning) {
   EXPECT_TRUE(dropped("bad map", 1));
   EXPECT_TRUE(warned("map message from 'robot2' dropped"));
 
-  roam::TeamPlanMessage plan;
-  plan.header.frame_id = "world";
-  plan.robot_id = "robot2";
-  plan.round = 1;
-  plan.robots = 3;
-  plan.horizon = 5;
-  plan.poses.resize(14);  // 3 x 5 declared
+  const roam::TeamPlanMessage plan = planOf14Poses();
   plan_pub_.publish(plan);
   EXPECT_TRUE(dropped("bad plan", 1));
   EXPECT_TRUE(warned("holds 14"));
@@ -222,13 +228,7 @@ TEST_F(ConsensusEdge, DropsMapsItCannotTrustAndFloodsWithoutChangingTheTeamMap) 
 
   // 1000 bad plans at 1 kHz: the subscriber's queue sheds most of them; those that get
   // through are dropped, counted and logged once, and the node keeps its heartbeat.
-  roam::TeamPlanMessage plan;
-  plan.header.frame_id = "world";
-  plan.robot_id = "robot2";
-  plan.round = 1;
-  plan.robots = 3;
-  plan.horizon = 5;
-  plan.poses.resize(14);
+  const roam::TeamPlanMessage plan = planOf14Poses();
   const auto holds14 = [](const rosgraph_msgs::Log& m) { return m.msg.find("holds 14") != std::string::npos; };
   const size_t warnings_before = log_.count(holds14);
   ros::Rate kHz(1000.0);
