@@ -31,10 +31,10 @@
 #include "roam_sim/ros/world_params.h"
 #include "semantic_octomap/map_codec.h"
 #include "semantic_octomap/ros/heap_trimmer.h"
-#include "semantic_octomap/ros/mapping_params.h"
 #include "semantic_octomap/ros/input_diagnostics.h"
-#include "semantic_octomap/ros/reason_throttle.h"
+#include "semantic_octomap/ros/mapping_params.h"
 #include "semantic_octomap/ros/param_checks.h"
+#include "semantic_octomap/ros/reason_throttle.h"
 
 namespace roam {
 

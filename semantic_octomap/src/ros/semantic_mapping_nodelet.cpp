@@ -35,8 +35,8 @@
 #include "semantic_octomap/occupied_cells.h"
 #include "semantic_octomap/shared_semantic_map.h"
 #include "semantic_octomap/ros/cloud_conversion.h"
-#include "semantic_octomap/ros/mapping_params.h"
 #include "semantic_octomap/ros/input_diagnostics.h"
+#include "semantic_octomap/ros/mapping_params.h"
 
 namespace roam {
 
