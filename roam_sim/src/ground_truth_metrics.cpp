@@ -87,6 +87,9 @@ MapMetrics evaluateMap(const SemanticOcTree& map, const World& world, const Metr
     return node && map.isNodeOccupied(node) ? node->semantics().mostLikelyClass() : 0;
   };
   std::map<uint16_t, Counts> counts;
+  const int num_classes = map.model().num_classes;
+  const double prior_entropy = cellEntropy(map.prior(), num_classes);
+  double entropy_sum = 0.0;
 
   for (int k = 0; k < nz; ++k) {
     fillLayer(k + 1, above);
@@ -111,6 +114,7 @@ MapMetrics evaluateMap(const SemanticOcTree& map, const World& world, const Metr
         }
         if (!observable) continue;
         ++m.observable_voxels;
+        entropy_sum += node ? cellEntropy(node->semantics(), num_classes) : prior_entropy;
         const uint16_t predicted = node && map.isNodeOccupied(node) ? node->semantics().mostLikelyClass() : 0;
         if (surface) {
           ++m.surface_voxels;
@@ -146,6 +150,7 @@ MapMetrics evaluateMap(const SemanticOcTree& map, const World& world, const Metr
     ++m.ground_columns;
     if (column_known[c]) ++m.covered_columns;
   }
+  if (m.observable_voxels && prior_entropy > 0.0) m.box_entropy = entropy_sum / (m.observable_voxels * prior_entropy);
   m.volume_coverage = m.observable_voxels ? static_cast<double>(m.known_voxels) / m.observable_voxels : 0.0;
   m.ground_coverage = m.ground_columns ? static_cast<double>(m.covered_columns) / m.ground_columns : 0.0;
   for (const auto& [id, n] : counts) {

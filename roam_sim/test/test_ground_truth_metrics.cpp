@@ -146,6 +146,25 @@ TEST_F(GroundTruthMetricsTest, HalfTheObservableVoxelsGiveHalfCoverage) {
   EXPECT_DOUBLE_EQ(m.volume_coverage, 0.5);
 }
 
+TEST_F(GroundTruthMetricsTest, BoxEntropyIsTheMeanCellEntropyOverThePriors) {
+  EXPECT_NEAR(evaluate().box_entropy, 1.0, 1e-12);  // nothing known: every voxel at h_0
+  // Every second observable voxel observed once: the known ones at their own entropy.
+  std::size_t n = 0;
+  observe([&n](const GridVoxel& v) { return v.observable && n++ % 2 == 0 ? truth(v) : -1; });
+  const int K = map.model().num_classes;
+  const double prior = cellEntropy(map.prior(), K);
+  double sum = 0.0;
+  for (const GridVoxel& v : grid) {
+    if (!v.observable) continue;
+    const SemanticOcTreeNode* node = map.search(v.key);
+    sum += node ? cellEntropy(node->semantics(), K) : prior;
+  }
+  const MapMetrics m = evaluate();
+  EXPECT_NEAR(m.box_entropy, sum / (1012.0 * prior), 1e-12);
+  EXPECT_LT(m.box_entropy, 1.0);
+  EXPECT_GT(m.box_entropy, 0.0);
+}
+
 TEST_F(GroundTruthMetricsTest, FullyMappedRoomHasFullCoverageDespitePruning) {
   // Misses over the whole free room prune into coarse leaves; they still count per voxel.
   observe([](const GridVoxel& v) { return v.observable ? truth(v) : -1; });

@@ -71,10 +71,14 @@ struct ClassScores {
 ///   With class_tolerance 0 true_positives and recalled are the same count.
 /// - normalised_entropy: computeStatistics(map).normalised_entropy, over the whole map
 ///   (Sec. 6.6.2), not only the box.
+/// - box_entropy: the map entropy of Fig. 4.4 over the box: the mean of cellEntropy (4.12)
+///   over the observable voxels, an unknown one at the prior h_0's, divided by the
+///   prior's entropy: 1 before anything is known, falling as the box is observed.
 struct MapMetrics {
   double volume_coverage = 0.0;
   double ground_coverage = 0.0;
   double normalised_entropy = 0.0;
+  double box_entropy = 0.0;
   std::vector<ClassScores> classes;
   std::size_t observable_voxels = 0;
   std::size_t known_voxels = 0;
