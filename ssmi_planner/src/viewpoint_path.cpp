@@ -78,4 +78,22 @@ ViewpointPath pathThroughViewpoints(const OccupancyGrid2D& grid, const PlanarPos
   return out;
 }
 
+OccupancyGrid2D gridWithPlannerKnowledge(const OccupancyGrid2D& projected, const RobotTrail& trail,
+                                         const std::vector<PlanarPose>& frontier_path) {
+  OccupancyGrid2D grid = trail.applyTo(projected);
+  for (const PlanarPose& p : frontier_path) {
+    int x, y;
+    if (!grid.cellOf(p.x, p.y, x, y)) continue;
+    int8_t& cell = grid.cells[static_cast<size_t>(y) * grid.width + x];
+    if (cell == OccupancyGrid2D::kUnknown) cell = OccupancyGrid2D::kFree;
+  }
+  return grid;
+}
+
+double pathLength(const std::vector<PlanarPose>& path) {
+  double length = 0.0;
+  for (size_t i = 1; i < path.size(); ++i) length += (path[i].position() - path[i - 1].position()).norm();
+  return length;
+}
+
 }  // namespace roam

@@ -8,6 +8,7 @@
 #include "semantic_octomap/grid_projection.h"
 #include "ssmi_planner/grid_path_planner.h"
 #include "ssmi_planner/planar_pose.h"
+#include "ssmi_planner/robot_trail.h"
 
 namespace roam {
 
@@ -42,6 +43,15 @@ struct ViewpointPath {
 ViewpointPath pathThroughViewpoints(const OccupancyGrid2D& grid, const PlanarPose& start,
                                     const std::vector<Eigen::Isometry3d>& viewpoints,
                                     const ViewpointPathOptions& options);
+
+/// The grid Alg. 4 and the A* between viewpoints work on: the projected map with the
+/// ground the robot drove over (`trail`) and the frontier path's cells set free where
+/// unknown, ground the planner already drove or planned on (roam/ViewpointOptimizer).
+OccupancyGrid2D gridWithPlannerKnowledge(const OccupancyGrid2D& projected, const RobotTrail& trail,
+                                         const std::vector<PlanarPose>& frontier_path);
+
+/// [m] length of the polyline through the poses' positions.
+double pathLength(const std::vector<PlanarPose>& path);
 
 }  // namespace roam
 

@@ -164,7 +164,7 @@ class ViewpointOptimizerNodelet : public nodelet::Nodelet {
         if (map_version_ != map->version() || last_map_.lock() != map) optimizer_->invalidateAll();
         map_version_ = map->version();
         last_map_ = map;
-        grid = withPlannerKnowledge(projectToGrid(tree, projection_), frontier);
+        grid = gridWithPlannerKnowledge(projectToGrid(tree, projection_), trail_, frontier);
         return optimizer_->optimize(tree, grid, initial);
       });
     } catch (const std::exception& e) {
@@ -175,9 +175,7 @@ class ViewpointOptimizerNodelet : public nodelet::Nodelet {
     const double optimize_ms = (ros::WallTime::now() - start).toSec() * 1e3;
 
     const ViewpointPath path = pathThroughViewpoints(grid, frontier.front(), result.poses, path_options_);
-    double path_length = 0.0;
-    for (size_t i = 1; i < path.poses.size(); ++i)
-      path_length += (path.poses[i].position() - path.poses[i - 1].position()).norm();
+    const double path_length = pathLength(path.poses);
     diagnostic_msgs::DiagnosticStatus status = optimizationStatus(result, optimize_ms);
     status.values.push_back(keyValue("viewpoints_visited", std::to_string(path.visited.size())));
     status.values.push_back(keyValue("frontier_length_m", std::to_string(frontier_length)));
@@ -205,20 +203,6 @@ class ViewpointOptimizerNodelet : public nodelet::Nodelet {
     status.message = text;
     publishDiagnostics(status, msg.header.stamp);
     NODELET_INFO("%s (%.0f ms, information %.3g nats)", text, optimize_ms, result.evaluation.information);
-  }
-
-  /// The projected map with what the planner already knows to be driveable: the trail
-  /// of the robot's positions and the cells of the frontier path (planned on a map with
-  /// the planner's own trail; unknown cells only, what the map observed stands).
-  OccupancyGrid2D withPlannerKnowledge(const OccupancyGrid2D& projected, const std::vector<PlanarPose>& frontier) const {
-    OccupancyGrid2D grid = trail_.applyTo(projected);
-    for (const PlanarPose& p : frontier) {
-      int x, y;
-      if (!grid.cellOf(p.x, p.y, x, y)) continue;
-      int8_t& cell = grid.cells[static_cast<size_t>(y) * grid.width + x];
-      if (cell == OccupancyGrid2D::kUnknown) cell = OccupancyGrid2D::kFree;
-    }
-    return grid;
   }
 
   /// Exp-3D: the sensor's pose on the base from tf, once (a fixed mount); the optimiser
