@@ -54,6 +54,7 @@ add_subdirectory(roam_consensus)
 add_subdirectory(roam_alignment)
 add_subdirectory(roam_peer_sync)
 add_subdirectory(roam_sim)
+add_subdirectory(roam_experiments)
 
 # Integration tests (rostest, recorded bags) and the bag generator.
 add_subdirectory(test)
