@@ -17,6 +17,11 @@ if(CATKIN_ENABLE_TESTING)
   target_include_directories(roam_report_script_test PRIVATE ${ROAM_REPOSITORY_DIR}/semantic_octomap/test)
   target_link_libraries(roam_report_script_test GTest::gtest_main)
   target_compile_definitions(roam_report_script_test PRIVATE ROAM_REPOSITORY_DIR="${ROAM_REPOSITORY_DIR}")
+  # scripts/experiments_report.py (scripts/experiments' aggregation) on test/fixtures/experiments/.
+  catkin_add_gtest(roam_experiments_report_script_test experiments_report_script_test.cpp)
+  target_include_directories(roam_experiments_report_script_test PRIVATE ${ROAM_REPOSITORY_DIR}/semantic_octomap/test)
+  target_link_libraries(roam_experiments_report_script_test GTest::gtest_main)
+  target_compile_definitions(roam_experiments_report_script_test PRIVATE ROAM_REPOSITORY_DIR="${ROAM_REPOSITORY_DIR}")
   find_package(rostest REQUIRED)
   # launch/mapping.launch with both nodelets, fed with test/bags/mapping_room.bag.
   add_rostest_gtest(roam_mapping_test mapping.test mapping_test.cpp)
