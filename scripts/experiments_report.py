@@ -100,6 +100,7 @@ class Run:
         self.distance, self.entropy, self.coverage = [], [], []
         self.mean_clearance = float("nan")
         self.done = False
+        self.decisions = 0
         self.run_s = 0.0
 
     def series(self, values):
@@ -123,6 +124,7 @@ def read_runs(path):
         run.coverage.append(num(row, "ground_coverage", path))
         run.mean_clearance = num(row, "mean_clearance_m", path)
         run.done = row["done"] == "1"
+        run.decisions = max(run.decisions, int(num(row, "decisions", path)))
         run.run_s = num(row, "run_s", path)
     for run in runs.values():
         order = sorted(range(len(run.distance)), key=lambda i: run.distance[i])
@@ -191,13 +193,32 @@ def entropy_distance_verdict(by_method, better, worse, name, claim):
                     sum(d is not None for d in reached), len(runs))
     mb, mw = mean_std(stats[better][0])[0], mean_std(stats[worse][0])[0]
     holds = mb < mw
+    # Paired by (world, start): the same start for both methods.
+    dist = {m: {r.key[2:]: d for r, d in zip(by_method[m], stats[m][0])} for m in (better, worse)}
+    pairs = [dist[better][k] - dist[worse][k] for k in dist[better] if k in dist[worse]]
     text = (f"- {claim}: box entropy target {target:.3f} ({TARGET_FRACTION:.0%} of the reduction from "
             f"{start:.3f} to the worse final mean {max(finals.values()):.3f}). "
             f"{LABELS[better]} reached it after D_{better} = {pm(stats[better][0], 2)} m "
             f"({stats[better][1]}/{stats[better][2]} runs), {LABELS[worse]} after D_{worse} = "
             f"{pm(stats[worse][0], 2)} m ({stats[worse][1]}/{stats[worse][2]} runs; a run that never reached it "
-            f"counts with its whole distance): **{'holds' if holds else 'does not hold'}**.")
+            f"counts with its whole distance): **{'holds' if holds else 'does not hold'}**. "
+            + paired_text(pairs, LABELS[better], LABELS[worse]))
     return [text, f"verdict {name}: {'holds' if holds else 'does not hold'}"], holds
+
+
+def paired_text(differences, better, worse):
+    """The paired differences D_better - D_worse over the same (world, start), and whether
+    they are within two standard errors of zero."""
+    if len(differences) < 2:
+        return ""
+    m, s = mean_std(differences)
+    se = s / math.sqrt(len(differences))
+    less = sum(x < 0 for x in differences)
+    within = abs(m) <= 2 * se
+    return (f"Paired by world and start: D({better}) - D({worse}) = {m:.2f} ± {s:.2f} m over {len(differences)} "
+            f"pairs (standard error {se:.2f} m; {better} needed less in {less} of them): the difference is "
+            + ("within two standard errors of zero, i.e. not measurable with these runs." if within
+               else "more than two standard errors from zero."))
 
 
 def clearance_verdict(by_method):
@@ -288,15 +309,24 @@ def exploration_report(kind, d):
 
 def why_not(name, by_method):
     """The likely reason a trend does not hold, from the runs' own numbers."""
-    done = {m: sum(r.done for r in rs) for m, rs in by_method.items()}
     cover = {m: statistics.fmean(r.coverage[-1] for r in rs) for m, rs in by_method.items()}
-    if name.startswith("ssmi_vs_frontier") or name == "gradient_vs_frontier_entropy":
-        return (f"Likely reason: on these small worlds every method ends near the same explored fraction "
-                f"({', '.join(f'{m} {cover[m]:.2f}' for m in ordered(cover))}; runs done early: "
-                f"{', '.join(f'{m} {done[m]}' for m in ordered(done))}); with few, nearby frontiers the "
-                "information along a path adds little over the frontier's size per metre, and the 10 m sensor "
-                "sees most of a 12 m office from any corridor, so the distance to a common entropy depends more on "
-                "the start and the room layout than on the objective.")
+    per_plan = {m: statistics.fmean(r.distance[-1] / max(1, r.decisions) for r in rs) for m, rs in by_method.items()}
+    coverage = ", ".join(f"{m} {cover[m]:.2f}" for m in ordered(cover))
+    metres = ", ".join(f"{m} {per_plan[m]:.1f} m" for m in ordered(per_plan))
+    if name == "gradient_vs_frontier_entropy":
+        return (f"Likely reason: the gradient runs explored less by the end of the budget (final explored fraction "
+                f"{coverage}; travel per plan {metres}). With Sec. 5.5's γ_q = 1 the overlap term (5.11) "
+                "outweighs the information of five poses a few metres apart and spreads them sideways; the A* "
+                "path through the optimised viewpoints is longer than the frontier path (README, Viewpoint "
+                "optimiser: 1.2-4.2 times), and the plan is replaced as soon as its frontier has been seen, so "
+                "much of the detour is driven through space already mapped.")
+    if name.startswith("ssmi_vs_frontier"):
+        return (f"Likely reason: the methods end at similar explored fractions ({coverage}; travel per plan "
+                f"{metres}). In these offices the frontiers lie at doorways and corridor ends a few metres apart, "
+                "and a 10 m fan sees a room from its door, so the frontier's size per metre already points at "
+                "the most informative place; the information along a path (viewpoints every 1 m heading along "
+                "it) adds little, and the start and the room layout decide the distance more than the objective "
+                "(see the paired spread).")
     if name == "gradient_clearance":
         return ("Likely reason: Sec. 5.5's γ_q = 1 overlap term dominates f on short paths and spreads the poses "
                 "sideways towards walls and furniture (README, Viewpoint optimiser), and the paths between the "
