@@ -8,6 +8,7 @@ add_library(roam_experiments
   src/simulated_sensor.cpp
   src/world_clearance.cpp
   src/exploration_loop.cpp
+  src/experiment_options.cpp
 )
 target_include_directories(roam_experiments PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(roam_experiments

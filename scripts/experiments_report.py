@@ -352,19 +352,28 @@ def precision_section(d):
              "the class)", "", "| class | " + " | ".join(methods) + " |", "|---|" + "---|" * len(methods)]
     for c in classes:
         lines.append(f"| {c} | " + " | ".join(pm(per[m].get(c, [])) for m in methods) + " |")
-    overall = {m: statistics.fmean(v for vs in per[m].values() for v in vs) for m in methods}
-    lines.append("| mean over classes and runs | " + " | ".join(f"{overall[m]:.3f}" for m in methods) + " |")
+    # The mean over the classes of each class's mean over the runs: every class counts once.
+    overall = {m: statistics.fmean(mean_std(per[m][c])[0] for c in per[m]) for m in methods}
+    lines.append("| mean over the classes | " + " | ".join(f"{overall[m]:.4f}" for m in methods) + " |")
     lines.append("")
     if "ssmi" in overall and "frontier" in overall:
         holds = overall["ssmi"] >= overall["frontier"]
-        lines.append(f"- Fig. 4.8b: SSMI's map is at least as precise as Frontier's: mean precision "
-                     f"{overall['ssmi']:.3f} (SSMI) vs {overall['frontier']:.3f} (Frontier): "
+        common = [c for c in classes if c in per["ssmi"] and c in per["frontier"]]
+        ahead = sum(mean_std(per["ssmi"][c])[0] >= mean_std(per["frontier"][c])[0] for c in common)
+        diff = overall["ssmi"] - overall["frontier"]
+        lines.append(f"- Fig. 4.8b: SSMI's map is at least as precise as Frontier's: mean precision over the classes "
+                     f"{overall['ssmi']:.4f} (SSMI) vs {overall['frontier']:.4f} (Frontier), difference {diff:+.4f}; "
+                     f"SSMI at least as precise in {ahead} of {len(common)} classes: "
                      f"**{'holds' if holds else 'does not hold'}**.")
-        if not holds:
+        if abs(diff) < 0.01:
+            lines.append("  The difference is far below the spread between runs: the objective hardly changes "
+                         "precision here.")
+        if not holds or abs(diff) < 0.01:
             lines.append("  Likely reason: precision is decided by the sensor model and the segmentation noise "
-                         "(5 % mislabels, 0.1 m range noise), which are the same for every method; the objective "
-                         "only decides where the robot looks, and a few extra views of a class move its precision "
-                         "by less than the spread between runs.")
+                         "(5 % mislabels spread uniformly over the other classes, 0.1 m range noise), the same for "
+                         "every method; the objective only decides where the robot looks. Small classes (chair, "
+                         "door) are also predicted where a few mislabelled returns of walls or floor won a voxel "
+                         "seen only once or twice.")
         print(f"verdict precision_ssmi_vs_frontier: {'holds' if holds else 'does not hold'}")
         lines.append("")
     plot_precision(per, classes, methods, os.path.join(d, "precision_per_class.png"))

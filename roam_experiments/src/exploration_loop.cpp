@@ -87,12 +87,11 @@ class Loop {
   ExplorationRun run() {
     scan();
     record();
-    int decisions = 0;
-    while (distance_ < options_.budget && decisions < options_.max_decisions) {
+    while (distance_ < options_.budget && decisions_ < options_.max_decisions) {
       const OccupancyGrid2D grid = projected();
       const ExplorationDecision decision =
           supervisor_.decide(tree_, grid, pose_, options_.planner_pattern, time_);
-      decisions_ = ++decisions;
+      ++decisions_;
       if (decision.kind == ExplorationDecision::Kind::kDone) {
         run_.done = true;
         break;

@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "roam_experiments/exploration_loop.h"
+#include "roam_experiments/experiment_options.h"
 #include "roam_sim/world_loader.h"
 
 namespace roam {
@@ -13,23 +13,11 @@ class ExplorationLoopTest : public ::testing::Test {
  protected:
   ExplorationLoopTest()
       : world(sim::loadWorld(spec()).world), clearance(world, ClearanceOptions()) {
-    options.budget = 6.0;
-    options.sensor.camera = planarFan(64, M_PI / 2, 10.0);
-    options.planner_pattern = plannerPattern(options.sensor.camera, 32, 1);
-    for (uint16_t id = 1; id <= 7; ++id) {
-      options.sensor.appearance.classes.push_back({id, {{0, 0, 0}}});
-      classes.push_back({id, "c" + std::to_string(id), {0, 0, 0}});
-    }
-    options.map.palette = ClassPalette(classes);
-    options.supervisor.exploration.path.robot_radius = 0.45;
-    options.supervisor.footprint_radius = 0.3;
-    options.supervisor.exploration.min_goal_distance = 0.8;
-    options.viewpoint_path.path = options.supervisor.exploration.path;
-    options.metrics.min_corner = world.minCorner();
-    options.metrics.max_corner = world.maxCorner();
-    options.metrics.min_corner.z() = 0.4;
-    options.metrics.max_corner.z() = 0.6;
-    options.metrics.ground_max_z = 0.2;
+    std::vector<SemanticClass> classes;
+    for (uint16_t id = 1; id <= 7; ++id) classes.push_back({id, "c" + std::to_string(id), {0, 0, 0}});
+    ExperimentSetup setup;  // the planar fan of the 2-D experiments
+    setup.budget = 6.0;
+    options = experimentOptions(setup, ClassPalette(classes), world);
     start = clearance.randomFreePoses(1, 0.6, 3).front();
   }
   static sim::WorldSpec spec() {
@@ -41,7 +29,6 @@ class ExplorationLoopTest : public ::testing::Test {
 
   sim::VoxelWorld world;
   WorldClearance clearance;
-  std::vector<SemanticClass> classes;
   ExplorationLoopOptions options;
   PlanarPose start;
 };
@@ -75,6 +62,39 @@ TEST_F(ExplorationLoopTest, TheSameSeedGivesTheSameRun) {
     EXPECT_EQ(a.samples[i].metrics.known_voxels, b.samples[i].metrics.known_voxels);
   }
   EXPECT_EQ(a.mean_clearance, b.mean_clearance);
+}
+
+TEST_F(ExplorationLoopTest, OnABinaryMapSsmiIsFsmi) {
+  // With one class SSMI (Prop. 3) reduces to the binary occupancy information: the two
+  // objectives choose the same paths and the runs agree sample by sample.
+  ExperimentSetup setup;
+  setup.binary = true;
+  setup.budget = 6.0;
+  options = experimentOptions(setup, ClassPalette(), world);
+  const ExplorationRun ssmi = runExploration(world, clearance, start, Method::kSsmi, options, 2);
+  const ExplorationRun fsmi = runExploration(world, clearance, start, Method::kFsmi, options, 2);
+  ASSERT_EQ(ssmi.samples.size(), fsmi.samples.size());
+  for (size_t i = 0; i < ssmi.samples.size(); ++i)
+    EXPECT_EQ(ssmi.samples[i].metrics.known_voxels, fsmi.samples[i].metrics.known_voxels) << i;
+}
+
+TEST_F(ExplorationLoopTest, TheCameraMapsTheClassesOfTheWorld) {
+  std::vector<SemanticClass> classes;
+  for (uint16_t id = 1; id <= 7; ++id) classes.push_back({id, "c" + std::to_string(id), {0, 0, 0}});
+  ExperimentSetup setup;
+  setup.sensor = ExperimentSetup::Sensor::kCamera;
+  setup.camera_width = 40;
+  setup.camera_height = 30;
+  setup.traversable_classes = {1};  // the office's floor
+  setup.budget = 4.0;
+  options = experimentOptions(setup, ClassPalette(classes), world);
+  const ExplorationRun run = runExploration(world, clearance, start, Method::kSsmi, options, 3);
+  const sim::MapMetrics& last = run.samples.back().metrics;
+  EXPECT_GT(last.ground_coverage, run.samples.front().metrics.ground_coverage + 0.05);
+  const sim::ClassScores* wall = last.scoresOf(2);
+  ASSERT_NE(wall, nullptr);
+  EXPECT_GT(wall->predicted, 100u);
+  EXPECT_GT(wall->precision(), 0.8);  // 5 % mislabels, 0.1 m range noise
 }
 
 TEST_F(ExplorationLoopTest, RejectsBadOptions) {

@@ -10,13 +10,12 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
-#include <map>
 #include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
-#include "roam_experiments/exploration_loop.h"
+#include "roam_experiments/experiment_options.h"
 #include "roam_sim/sim_classes.h"
 #include "roam_sim/world_loader.h"
 #include "semantic_octomap/class_palette_file.h"
@@ -100,48 +99,6 @@ Args parse(int argc, char** argv) {
   return a;
 }
 
-/// The loop's options for the experiment: the nodelets' defaults (config/*.yaml) with
-/// scripts/explore's Jackal-sized base (0.3 m footprint, paths 0.45 m off obstacles).
-ExplorationLoopOptions loopOptions(const Args& a, const ClassPalette& palette, const sim::VoxelWorld& world) {
-  ExplorationLoopOptions o;
-  o.budget = a.budget;
-  o.record_every = a.record;
-  for (const SemanticClass& c : palette.classes())
-    o.sensor.appearance.classes.push_back({c.id, {{c.colour.r, c.colour.g, c.colour.b}}});
-  o.sensor.binary = a.palette == "binary";
-  o.map.palette = o.sensor.binary ? ClassPalette() : palette;
-  o.supervisor.exploration.path.robot_radius = 0.45;
-  o.supervisor.footprint_radius = 0.3;
-  o.supervisor.exploration.min_goal_distance = 0.8;
-  o.viewpoint_path.path = o.supervisor.exploration.path;
-  o.metrics.min_corner = world.minCorner();
-  o.metrics.max_corner = world.maxCorner();
-  if (a.sensor == "planar") {
-    o.sensor.camera = planarFan(64, M_PI / 2, 10.0);
-    o.planner_pattern = plannerPattern(o.sensor.camera, 32, 1);
-    // The fan's layer: the voxels of centre z = 0.5 m, the sensor's height.
-    o.metrics.min_corner.z() = 0.4;
-    o.metrics.max_corner.z() = 0.6;
-    o.metrics.ground_max_z = 0.2;
-  } else {
-    o.sensor.camera = sim::CameraModel::fromHorizontalFov(a.camera_width, a.camera_height, 87.0 * M_PI / 180.0);
-    // As roam/SimRobot's defaults: 0.2 m ahead, 0.5 m up, pitched 0.1 rad down.
-    Eigen::Isometry3d body = Eigen::Isometry3d::Identity();
-    body.translation() = Eigen::Vector3d(0.2, 0.0, 0.5);
-    body.linear() = Eigen::AngleAxisd(0.1, Eigen::Vector3d::UnitY()).toRotationMatrix();
-    o.sensor.base_T_camera = body * sim::cameraBodyToOptical();
-    o.planner_pattern = plannerPattern(o.sensor.camera, std::min(32, a.camera_width), std::min(24, a.camera_height));
-    // The floor is driveable (config/classes_*.yaml traversable_classes).
-    if (!o.sensor.binary)
-      o.projection.traversable_classes = a.world == "office" ? std::vector<uint16_t>{sim::office::kFloor}
-                                                             : std::vector<uint16_t>{sim::village::kAsphalt,
-                                                                                     sim::village::kDirtRoad,
-                                                                                     sim::village::kGrass};
-    o.metrics.ground_max_z = std::max(0.3, 0.3 - o.metrics.min_corner.z());  // as roam/GroundTruthMetrics
-  }
-  return o;
-}
-
 std::ofstream openCsv(const std::string& path, const std::string& header) {
   std::ifstream existing(path);
   const bool fresh = !existing.good() || existing.peek() == std::ifstream::traits_type::eof();
@@ -164,7 +121,19 @@ int main(int argc, char** argv) {
     spec.door_width = a.door_width;
     const sim::LoadedWorld loaded = sim::loadWorld(spec);
     const WorldClearance clearance(loaded.world, ClearanceOptions());
-    const ExplorationLoopOptions options = loopOptions(a, palette, loaded.world);
+    ExperimentSetup setup;
+    setup.sensor = a.sensor == "planar" ? ExperimentSetup::Sensor::kPlanarFan : ExperimentSetup::Sensor::kCamera;
+    setup.binary = a.palette == "binary";
+    setup.camera_width = a.camera_width;
+    setup.camera_height = a.camera_height;
+    setup.budget = a.budget;
+    setup.record_every = a.record;
+    // config/classes_*.yaml traversable_classes
+    setup.traversable_classes = a.world == "office" ? std::vector<uint16_t>{sim::office::kFloor}
+                                                    : std::vector<uint16_t>{sim::village::kAsphalt,
+                                                                            sim::village::kDirtRoad,
+                                                                            sim::village::kGrass};
+    const ExplorationLoopOptions options = experimentOptions(setup, palette, loaded.world);
     // Starts clear of the base's inflated radius, drawn from the world's seed.
     const std::vector<PlanarPose> starts =
         clearance.randomFreePoses(a.starts, options.supervisor.exploration.path.robot_radius + 0.1, a.world_seed + 1);
