@@ -423,8 +423,10 @@ def team_report(d):
         for metric, _ in TEAM_PLOTS:
             series[metric] = sorted((t, mean_std([num(r, metric, path) for r in rs])[0]) for t, rs in by_t.items())
         configs.setdefault((entry["topology"], entry["mode"]), []).append(series)
+    # From the first time every run has a progress line to the shortest run's last.
+    first = max(min(t for t, _ in s["ground_coverage"]) for runs in configs.values() for s in runs)
     top = min(max(t for t, _ in s["ground_coverage"]) for runs in configs.values() for s in runs)
-    bins = [top * i / 20 for i in range(21)]
+    bins = [first + (top - first) * i / 20 for i in range(21)]
     summary, plots = [], []
     import matplotlib
     matplotlib.use("Agg")
