@@ -262,7 +262,7 @@ def exploration_report(kind, d):
     starts = sorted({k[3] for k in runs}, key=int)
     md = [f"# {title}", "",
           f"{len(runs)} runs: worlds (seeds) {', '.join(worlds)} x {len(starts)} starts x methods; "
-          f"total run time {sum(r.run_s for r in runs.values()):.0f} s of CPU in run_exploration.", ""]
+          f"total run time {sum(r.run_s for r in runs.values()):.0f} s (wall clock) in run_exploration.", ""]
     table, summary, verdicts, plots = [], [], [], []
     for palette in palettes:
         by_method = groups(runs, palette)
