@@ -406,6 +406,8 @@ def plot_precision(per, classes, methods, path):
 
 TEAM_PLOTS = [("ground_coverage", "ground coverage"), ("normalised_entropy", "normalised entropy"),
               ("phi_map", "φ (map disagreement)"), ("bytes_sent_per_s", "bytes sent per s per robot")]
+# Plotted, and the distance driven per robot, which explains a verdict.
+TEAM_METRICS = [m for m, _ in TEAM_PLOTS] + ["distance_m"]
 
 
 def team_report(d):
@@ -420,7 +422,7 @@ def team_report(d):
             t = round(num(row, "t_s", path) / 5.0) * 5.0  # the robots of one line differ by < 1 s
             by_t.setdefault(t, []).append(row)
         series = {}
-        for metric, _ in TEAM_PLOTS:
+        for metric in TEAM_METRICS:
             series[metric] = sorted((t, mean_std([num(r, metric, path) for r in rs])[0]) for t, rs in by_t.items())
         configs.setdefault((entry["topology"], entry["mode"]), []).append(series)
     # From the first time every run has a progress line to the shortest run's last.
@@ -450,7 +452,7 @@ def team_report(d):
         plots.append(png)
     write_summary(os.path.join(d, "summary.csv"), summary)
 
-    final = {k: {m: [step_value(s[m], top) for s in runs] for m, _ in TEAM_PLOTS} for k, runs in configs.items()}
+    final = {k: {m: [step_value(s[m], top) for s in runs] for m in TEAM_METRICS} for k, runs in configs.items()}
     table = ["| topology | mode | runs | coverage | entropy | φ | bytes/s per robot |", "|---|---|---|---|---|---|---|"]
     for (topology, mode), f in sorted(final.items()):
         table.append(f"| {topology} | {mode} | {len(configs[(topology, mode)])} | {pm(f['ground_coverage'])} | "
@@ -477,9 +479,15 @@ def team_report(d):
         md.append(f"- {claim}: coverage at {top:.0f} s {pm(va)} ({a}, {len(va)} runs) vs {pm(vb)} ({b}, {len(vb)} "
                   f"runs); φ {pm(pa, 1)} vs {pm(pb, 1)}: **{'holds' if holds else 'does not hold'}**.")
         if not holds:
-            md.append(f"  Likely reason: runs this short ({top:.0f} s) on a small world end before the team's "
-                      "shared map pays off: every robot covers its own surroundings first, and the difference "
-                      "between the configurations is smaller than the spread between seeds.")
+            da = mean_std([x for k, f in final.items() if pick(k, a) for x in f["distance_m"]])[0]
+            db = mean_std([x for k, f in final.items() if pick(k, b) for x in f["distance_m"]])[0]
+            gap = mean_std(vb)[0] - mean_std(va)[0]
+            spread = max(mean_std(va)[1], mean_std(vb)[1])
+            md.append(f"  Likely reason: in {top:.0f} s a robot drove {da:.1f} m ({a}) and {db:.1f} m ({b}) on "
+                      f"average ({da / top:.2f} and {db / top:.2f} m/s), so the coverage is still mostly what each "
+                      "robot saw from where it started; the shared map has had little time to send the robots "
+                      "apart. The coverage gap, " + f"{gap:.3f}, is "
+                      + ("within" if gap <= spread else "larger than") + f" the spread of the runs ({spread:.3f}).")
         printed.append(f"verdict {name}: {'holds' if holds else 'does not hold'}")
     md += ["", "```"] + printed + ["```", "", "## Plots", ""] + [f"![{p}]({p})" for p in plots]
     with open(os.path.join(d, "REPORT.md"), "w") as f:

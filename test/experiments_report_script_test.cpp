@@ -94,6 +94,9 @@ TEST_F(ExperimentsReportTest, TeamVerdictsAndPlots) {
   ASSERT_EQ(report("team", run), 0) << output();
   EXPECT_NE(output().find("verdict collaborative_vs_egocentric: does not hold"), std::string::npos) << output();
   EXPECT_NE(output().find("verdict full_vs_ring: does not hold"), std::string::npos) << output();
+  // The reason names what the robots drove (the fixture's distance_m at the last line).
+  EXPECT_NE(readAll(run + "/REPORT.md").find("Likely reason: in 30 s a robot drove"), std::string::npos)
+      << readAll(run + "/REPORT.md");
 }
 
 TEST_F(ExperimentsReportTest, MissingOrMalformedInputExitsTwo) {
