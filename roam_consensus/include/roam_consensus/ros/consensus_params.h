@@ -43,7 +43,8 @@ struct ConsensusNodeOptions {
   RowProgressOptions row;
   size_t max_map_bytes = 8u << 20;     ///< larger map messages are dropped
   /// Map messages whose payload would decompress to more are dropped before anything
-  /// is inflated (no decompression bombs; a 50 m village team map is ~10 MB).
+  /// is inflated (no decompression bombs; the demo's 50 m village team maps
+  /// were 7.9-8.1 MB as .ot files).
   size_t max_map_decoded_bytes = 64u << 20;
   size_t max_message_bytes = 64u << 10;  ///< larger plan, ledger and pose messages are dropped
   std::string peer_prefix = "/";       ///< peer j's topics are <peer_prefix><j>/roam/...

@@ -11,8 +11,8 @@ namespace roam {
 /// grids: up to tens of MB, made and freed every few seconds) would otherwise stay
 /// resident after they are freed: glibc raises its mmap threshold to the largest buffer
 /// freed so far and serves the next ones from its per-thread arenas, which keep the pages.
-/// Over a 30-minute team run the managers' RSS then crept up 10-15 % with a flat live heap
-/// (heaptrack: 30 MB live in 100 MB RSS). So buffers of kMmapThreshold and more are
+/// Over a 30-minute team run the managers' RSS crept up 10-15 %, and heaptrack found no
+/// leak and a peak live heap of 30 MB in 100 MB RSS. So buffers of kMmapThreshold and more are
 /// mmap'ed (back to the system on free), and every `period_s` the free pages left in the
 /// arenas are returned too (malloc_trim).
 ///
