@@ -58,3 +58,17 @@ add_subdirectory(roam_experiments)
 
 # Integration tests (rostest, recorded bags) and the bag generator.
 add_subdirectory(test)
+
+if(CATKIN_ENABLE_TESTING)
+  # The test programs (every target catkin hangs under `tests`) compile at -O1: the code
+  # they exercise is in the libraries, built with the build type's flags, and at -O3 the
+  # test sources, each pulling in roscpp and GTest, took a quarter longer to compile
+  # (21 s against 16 s for mapping_test.cpp) in a CI run that has 20 minutes.
+  get_property(roam_test_targets TARGET tests PROPERTY MANUALLY_ADDED_DEPENDENCIES)
+  foreach(t IN LISTS roam_test_targets)
+    get_target_property(type ${t} TYPE)
+    if(type STREQUAL "EXECUTABLE")
+      target_compile_options(${t} PRIVATE -O1)
+    endif()
+  endforeach()
+endif()

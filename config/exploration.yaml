@@ -79,3 +79,10 @@ path_follower:                  # roam/PathFollower: pure pursuit along planned_
   check_distance: 3.0           # [m] of path ahead checked against every new projected_map
   pose_timeout: 0.5             # [s] an older pose (tf) stops the robot
   stall_timeout: 2.0            # [s] driven forward without moving 5 cm for this long: stop, BLOCKED
+  # Obstacle layer from obstacle_cloud (explore.launch: the labelled cloud the mapper reads):
+  # thin things the map's voxels lose (a table top's edge, a door jamb's last centimetres).
+  obstacle_min_z: 0.25          # [m] above the base frame's origin (the ground): lower points are the ground (range noise)
+  obstacle_max_z: 1.2           # [m] higher points pass overhead (the robot's height, as projection_max_z)
+  obstacle_max_range: 3.0       # [m] from the sensor, horizontally; farther points are left to the map
+  obstacle_lifetime: 20.0       # [s] a cell not seen again for this long is forgotten
+  obstacle_min_scans: 2         # scans that must put a point into a 5 cm cell before it counts

@@ -1,6 +1,6 @@
 # roam/Consensus of a simulated team (launch/team_sim.launch loads this file into every
 # robot's consensus node: /<robot_id>/consensus/...; the launch's topology and mode args
-# override the first two). Defaults in code are Table 6.1's; every value is listed. The
+# override the first two). Defaults in code are Table 6.1's but where noted; every value is listed. The
 # team itself, ~robots (ids = namespaces, in team order), comes from the launch's robots
 # arg, or on real robots from the team file (~team, launch/robot.launch).
 topology: full                  # "full", "hierarchical" (groups of 3 under a leader) or "ring" (Fig. 6.8)
@@ -8,12 +8,13 @@ mode: collaborative             # "collaborative" (Alg. 7), "egocentric" (eps_p 
 
 # Map consensus (Alg. 6)
 map_local_step: evidence        # "evidence" (the team map a central computer would build) or "gradient" (Alg. 6 as printed)
-map_consensus_step: 0.1         # eps_m
+map_consensus_step: 1.0         # eps_m (Table 6.1: 0.1; README, roam_consensus)
 map_gradient_step: 1.0          # alpha_m^(k) = this / (k + 1), gradient only
 map_min_change: 0.01            # a leaf is re-sent once a class log-odds moved by more than this
-map_full_period: 12             # every 12th map message is full (late joiners, lost messages)
-map_publish_period: 5.0         # [s] t_m^pub
-map_integrate_period: 5.0       # [s] t_m^int
+map_full_period: 0              # 0: a map message is full only for a (re)connecting subscriber or a neighbour
+                                # that asks (it missed a delta); N: also every Nth
+map_publish_period: 5.0         # [s] t_m^pub = t_m^int: a round, on the robots' synchronised clocks; its maps
+                                # are integrated ~map_integrate_delay into it (default: half of this)
 
 # Team planning (Alg. 7) and the ledger (Alg. 8)
 horizon: 5                      # T
@@ -26,7 +27,7 @@ gamma: [1.0, 1.0, 1.0, 0.1, 0.1, 0.1]  # Gamma on [rho; theta]
 plan_max_step: 1.0              # [m] longest gradient step of a pose per iteration
 plan_publish_period: 1.0        # [s] t_p^pub: ledger and pose
 plan_iteration_period: 0.2      # [s] between iterations; every iteration's plan is sent
-ready_fraction: 0.4             # thresh_p
+ready_fraction: 0.3             # thresh_p (Table 6.1: 0.4; README, team.test)
 silence_timeout: 5.0            # [s] a robot not heard of for longer is not ready, not counted
 plan_timeout: 30.0              # [s] a plan still executing after this counts as finished
 frontier_separation: 3.0        # [m] line 1: each robot in team order its best frontier this far from those taken before

@@ -73,6 +73,7 @@
       <param name="squeeze_radius" value="$(arg squeeze_radius)"/>
     </node>
     <node pkg="nodelet" type="nodelet" name="path_follower" args="load roam/PathFollower mapping_manager" output="screen">
+      <remap from="obstacle_cloud" to="semantic_cloud"/>
       <param name="world_frame" value="$(arg world_frame)"/>
       <param name="robot_radius" value="$(arg robot_radius)"/>
       <param name="squeeze_radius" value="$(arg squeeze_radius)"/>

@@ -9,6 +9,7 @@ add_library(roam_consensus
   src/map_consensus.cpp
   src/map_discrepancy.cpp
   src/map_objective.cpp
+  src/map_rounds.cpp
   src/map_sender.cpp
   src/neighbour_map_buffer.cpp
   src/team_plan.cpp

@@ -73,18 +73,15 @@ if(CATKIN_ENABLE_TESTING)
   # roam/Consensus alone: bad peer messages dropped with a warning, good ones integrated.
   add_rostest_gtest(roam_consensus_edge_test consensus_edge.test consensus_edge_test.cpp)
   target_include_directories(roam_consensus_edge_test PRIVATE ${catkin_INCLUDE_DIRS})
-  target_link_libraries(roam_consensus_edge_test roam_semantic_octomap_ros ${catkin_LIBRARIES})
+  target_link_libraries(roam_consensus_edge_test roam_consensus roam_semantic_octomap_ros ${catkin_LIBRARIES})
   add_dependencies(roam_consensus_edge_test roam_consensus_nodelets ${roam_EXPORTED_TARGETS})
   # launch/team_sim.launch (3 robots, roam/Consensus) beside one robot exploring alone:
-  # issue 8's acceptance test. Built by `catkin_make tests` but not registered with
-  # run_tests (scripts/test): it fails, the team is not faster than one robot (README,
-  # "Known problem"). Run it by hand: rostest roam team.test
-  catkin_add_executable_with_gtest(roam_team_test team_test.cpp EXCLUDE_FROM_ALL)
+  # issue 8's acceptance test (~3 min).
+  add_rostest_gtest(roam_team_test team.test team_test.cpp)
   target_include_directories(roam_team_test PRIVATE ${catkin_INCLUDE_DIRS})
   target_link_libraries(roam_team_test ${catkin_LIBRARIES} roam_semantic_octomap_ros roam_sim_ros roam_sim_metrics)
   add_dependencies(roam_team_test roam_sim_nodelets roam_semantic_octomap_nodelets roam_ssmi_planner_nodelets
                    roam_consensus_nodelets)
-  add_dependencies(tests roam_team_test)
   # scripts/team --multimaster --netns: three robots, each on its own master in its own
   # network namespace; a link cut for 30 s and a robot killed mid-run (issue 9).
   catkin_add_gtest(roam_team_multimaster_test team_multimaster_test.cpp)

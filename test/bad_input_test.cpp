@@ -519,6 +519,22 @@ TEST(BadInput, FollowerCountsBadPathsAndGridsAndFollowsOn) {
        [short_grid] { harness->grid_pub_.publish(short_grid); }, follows},
       {"a grid in an unknown frame", kFollowerNode, {"dropped projected_map: frame not ~world_frame"},
        [nowhere_grid] { harness->grid_pub_.publish(nowhere_grid); }, follows},
+      // obstacle_cloud is the mapper's semantic_cloud (explore.launch).
+      {"an obstacle cloud whose x is an integer", kFollowerNode, {"dropped obstacle_cloud: malformed"},
+       [] {
+         harness->publishCloudWithTf([](const ros::Time& stamp) {
+           sensor_msgs::PointCloud2 msg = makeCloud(wallPoints(), kWall, "robot1/camera", stamp);
+           msg.fields[0].datatype = sensor_msgs::PointField::UINT32;
+           return msg;
+         });
+       },
+       follows},
+      {"an obstacle cloud in an unknown frame", kFollowerNode, {"dropped obstacle_cloud: no transform at its stamp"},
+       [] {
+         harness->publishCloudWithTf(
+             [](const ros::Time& stamp) { return makeCloud(wallPoints(), kWall, "nowhere", stamp); });
+       },
+       follows},
   };
   for (const BadInput& input : inputs) expectCountedAndHarmless(input);
 

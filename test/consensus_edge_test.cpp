@@ -17,12 +17,14 @@
 
 #include <atomic>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "ros_test_support.h"
+#include "roam_consensus/map_rounds.h"
 #include "semantic_octomap/map_codec.h"
 #include "semantic_octomap/morton.h"
 #include "semantic_octomap/ros/map_message.h"
@@ -40,6 +42,7 @@ class ConsensusNode : public ::testing::Test {
         own_pub_(nh_.advertise<roam::SemanticOctomap>("/" + self + "/semantic_octomap", 1, true)),
         map_pub_(nh_.advertise<roam::SemanticOctomap>("/" + peer + "/roam/map_out", 10)),
         plan_pub_(nh_.advertise<roam::TeamPlanMessage>("/" + peer + "/roam/plan_out", 10)),
+        ledger_pub_(nh_.advertise<roam::LedgerMessage>("/" + peer + "/roam/ledger_out", 10)),
         stats_sub_(nh_.subscribe<diagnostic_msgs::DiagnosticArray>(
             "/" + self + "/consensus_stats", 10, [this](const diagnostic_msgs::DiagnosticArray::ConstPtr& m) {
               std::lock_guard<std::mutex> lock(mutex_);
@@ -48,9 +51,16 @@ class ConsensusNode : public ::testing::Test {
               for (const auto& kv : m->status.at(0).values) stats_[kv.key] = kv.value;
             })),
         ledger_sub_(nh_.subscribe<roam::LedgerMessage>("/" + self + "/roam/ledger_out", 10,
-                                                      [this](const roam::LedgerMessage::ConstPtr&) { ++ledgers_; })),
-        maps_out_sub_(nh_.subscribe<roam::SemanticOctomap>(
-            "/" + self + "/roam/map_out", 10, [this](const roam::SemanticOctomap::ConstPtr&) { ++maps_out_; })),
+                                                      [this](const roam::LedgerMessage::ConstPtr& m) {
+                                                        std::lock_guard<std::mutex> lock(mutex_);
+                                                        full_map_from_ = m->full_map_from;
+                                                        ++ledgers_;
+                                                      })),
+        maps_out_sub_(nh_.subscribe<roam::SemanticOctomap>("/" + self + "/roam/map_out", 10,
+                                                           [this](const roam::SemanticOctomap::ConstPtr& m) {
+                                                             full_maps_out_ += !m->is_delta;
+                                                             ++maps_out_;
+                                                           })),
         spinner_(2) {
     spinner_.start();
   }
@@ -60,20 +70,40 @@ class ConsensusNode : public ::testing::Test {
   /// other voxel holds `other` instead, so that no eight siblings are pruned into one.
   roam::SemanticOctomap mapMessage(const std::string& robot, double x0, uint16_t label, double edge = 1.0,
                                    int layers = 1, uint16_t other = 0, bool checkered = false) {
-    roam::SemanticOcTree tree(map_options_);
+    roam::SemanticOctomap msg = roam::mapMessage(
+        roam::MapCodec::encode(*boxMap(x0, label, edge, layers, other, checkered), roam::MapEncodeOptions()),
+        map_options_, robot, 1);
+    msg.header.frame_id = "world";
+    msg.header.stamp = ros::Time(rounds_.start(rounds_.roundAt(ros::WallTime::now().toSec())));
+    return msg;
+  }
+
+  /// The tree of mapMessage().
+  std::unique_ptr<roam::SemanticOcTree> boxMap(double x0, uint16_t label, double edge = 1.0, int layers = 1,
+                                               uint16_t other = 0, bool checkered = false) {
+    auto tree = std::make_unique<roam::SemanticOcTree>(map_options_);
     std::vector<roam::VoxelObservation> batch;
     const double r = map_options_.resolution;
     int i = 0;
     for (double x = x0; x < x0 + edge; x += r, ++i)
       for (double y = r / 2; y < edge; y += r, ++i)
         for (int z = 0; z < layers; ++z)
-          batch.push_back({roam::mortonCode(tree.coordToKey(x, y, (z + 0.5) * r)),
+          batch.push_back({roam::mortonCode(tree->coordToKey(x, y, (z + 0.5) * r)),
                            checkered && (i + z) % 2 ? other : label, false, {}});
-    tree.integrateObservations(batch);
-    roam::SemanticOctomap msg =
-        roam::mapMessage(roam::MapCodec::encode(tree, roam::MapEncodeOptions()), map_options_, robot, 1);
-    msg.header.frame_id = "world";
-    return msg;
+    tree->integrateObservations(batch);
+    return tree;
+  }
+
+  /// Sends a neighbour's map as the neighbour would: early in a round of the node,
+  /// stamped with the round's start, so that the node integrates it in that round.
+  void publishInRound(roam::SemanticOctomap msg) {
+    double now = ros::WallTime::now().toSec();
+    while (now - rounds_.start(rounds_.roundAt(now)) > 0.2 * rounds_.period()) {
+      ros::WallDuration(0.01).sleep();
+      now = ros::WallTime::now().toSec();
+    }
+    msg.header.stamp = ros::Time(rounds_.start(rounds_.roundAt(now)));
+    map_pub_.publish(msg);
   }
 
   /// A plan of robot2 that declares 3 robots x 5 poses but holds 14.
@@ -86,6 +116,12 @@ class ConsensusNode : public ::testing::Test {
     plan.horizon = 5;
     plan.poses.resize(14);
     return plan;
+  }
+
+  /// The node's newest ledger's full_map_from.
+  std::vector<std::string> fullMapFrom() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return full_map_from_;
   }
 
   std::string stat(const std::string& key) {
@@ -112,14 +148,17 @@ class ConsensusNode : public ::testing::Test {
         10.0);
   }
 
+  /// The nodes' rounds (~map_publish_period 0.5 s in test/consensus_edge.test).
+  const roam::MapRounds rounds_{0.5, 0.25};
   ros::NodeHandle nh_;
   roam::test::RosoutRecord log_;
   roam::SemanticOcTreeOptions map_options_;
-  ros::Publisher own_pub_, map_pub_, plan_pub_;
+  ros::Publisher own_pub_, map_pub_, plan_pub_, ledger_pub_;
   std::mutex mutex_;
   std::map<std::string, std::string> stats_;
+  std::vector<std::string> full_map_from_;
   int stats_count_ = 0;
-  std::atomic<int> ledgers_{0}, maps_out_{0};
+  std::atomic<int> ledgers_{0}, maps_out_{0}, full_maps_out_{0};
   ros::Subscriber stats_sub_, ledger_sub_, maps_out_sub_;
   ros::AsyncSpinner spinner_;
 };
@@ -173,7 +212,7 @@ TEST_F(ConsensusEdge, DropsBadMessagesWithAWarningAndKeepsRunning) {
   // Still running: a good map of robot2 is integrated (phi between the two maps > 0)
   // and the ledger heartbeat goes on.
   const int ledgers = ledgers_;
-  map_pub_.publish(mapMessage("robot2", 2.1, 3));
+  publishInRound(mapMessage("robot2", 2.1, 3));
   EXPECT_TRUE(roam::test::waitFor([&] { return !stat("phi_robot2").empty(); }, 10.0));
   EXPECT_GT(std::stod(stat("phi_robot2").empty() ? "0" : stat("phi_robot2")), 0.0);
   EXPECT_TRUE(roam::test::waitFor([&] { return ledgers_ > ledgers; }, 5.0));
@@ -216,6 +255,9 @@ TEST_F(ConsensusEdge, DropsMapsItCannotTrustAndFloodsWithoutChangingTheTeamMap) 
   ASSERT_LT(bomb.data.size(), 200000u);
   ASSERT_GT(bomb.uncompressed_size, 100000u);
   bad.push_back({bomb, "exceeds the limit of 100000"});
+  roam::SemanticOctomap between_rounds = mapMessage("robot2", 2.1, 3);
+  between_rounds.header.stamp += ros::Duration(0.2);
+  bad.push_back({between_rounds, "starts no round of t_m^pub = 0.5 s"});
 
   for (const auto& [msg, warning] : bad) {
     map_pub_.publish(msg);
@@ -246,6 +288,44 @@ TEST_F(ConsensusEdge, DropsMapsItCannotTrustAndFloodsWithoutChangingTheTeamMap) 
   EXPECT_EQ(stat("phi_robot2 stamp"), phi_stamp);
 }
 
+TEST_F(ConsensusEdge, AsksForAFullMapAfterAMissedDeltaAndSendsOneWhenAsked) {
+  ASSERT_TRUE(roam::test::waitFor([&] { return statsCount() > 0 && ledgers_ > 0; }, 30.0)) << "the node is not up";
+  ASSERT_TRUE(roam::test::waitFor([&] { return map_pub_.getNumSubscribers() > 0; }, 10.0));
+  // robot2's full map (version 10), then its version 12: version 11 was lost.
+  roam::SemanticOctomap full = mapMessage("robot2", 2.1, 3);
+  full.map_version = 10;
+  publishInRound(full);
+  const std::unique_ptr<roam::SemanticOcTree> held = boxMap(2.1, 3), newer = boxMap(2.1, 4);
+  roam::SemanticOctomap gap = roam::mapMessage(
+      roam::MapCodec::encodeDelta(*newer, *held, roam::MapDeltaOptions{0.01f}, roam::MapEncodeOptions()),
+      map_options_, "robot2", 12);
+  ASSERT_TRUE(gap.is_delta);
+  gap.header.frame_id = "world";
+  publishInRound(gap);
+  EXPECT_TRUE(warned("without its base version"));
+  EXPECT_TRUE(roam::test::waitFor([&] { return fullMapFrom() == std::vector<std::string>{"robot2"}; }, 5.0))
+      << "the node's ledger does not ask robot2 for a full map";
+  full.map_version = 13;
+  publishInRound(full);
+  EXPECT_TRUE(roam::test::waitFor([&] { return fullMapFrom().empty(); }, 5.0)) << "still asking after a full map";
+
+  // robot2 asks the node: its next map is full, and only that one (deltas after it).
+  const int settled = maps_out_;
+  ASSERT_TRUE(roam::test::waitFor([&] { return maps_out_ >= settled + 2; }, 5.0));  // the subscription's full map is past
+  const int fulls = full_maps_out_, requests = std::stoi(stat("full_map_requests"));
+  roam::LedgerMessage ask;
+  ask.header.stamp = ros::Time::now();
+  ask.robot_id = "robot2";
+  ask.entries.resize(3);
+  ask.full_map_from = {"robot3", "robot1"};
+  ledger_pub_.publish(ask);
+  EXPECT_TRUE(roam::test::waitFor([&] { return full_maps_out_ == fulls + 1; }, 3.0)) << "no full map when asked";
+  EXPECT_TRUE(roam::test::waitFor([&] { return stat("full_map_requests") == std::to_string(requests + 1); }, 3.0));
+  const int after = maps_out_;
+  ASSERT_TRUE(roam::test::waitFor([&] { return maps_out_ >= after + 3; }, 5.0));
+  EXPECT_EQ(full_maps_out_, fulls + 1) << "one request, one full map";
+}
+
 TEST_F(ConsensusAlignment, SendsAndAcceptsNothingUntilAligned) {
   ASSERT_TRUE(roam::test::waitFor([&] { return statsCount() > 0; }, 30.0)) << "the node is not up";
   ASSERT_TRUE(roam::test::waitFor([&] { return map_pub_.getNumSubscribers() > 0; }, 10.0));
@@ -266,7 +346,7 @@ TEST_F(ConsensusAlignment, SendsAndAcceptsNothingUntilAligned) {
   aligned_pub_.publish(aligned);
   EXPECT_TRUE(roam::test::waitFor([&] { return stat("aligned") == "true"; }, 10.0));
   EXPECT_TRUE(roam::test::waitFor([&] { return maps_out_ > 0 && ledgers_ > 0; }, 10.0));
-  map_pub_.publish(mapMessage("robot5", 2.1, 3));
+  publishInRound(mapMessage("robot5", 2.1, 3));
   EXPECT_TRUE(roam::test::waitFor([&] { return !stat("phi_robot5").empty(); }, 10.0));
   EXPECT_GT(std::stod(stat("phi_robot5").empty() ? "0" : stat("phi_robot5")), 0.0);
   EXPECT_EQ(stat("messages_dropped"), "1");

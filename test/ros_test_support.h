@@ -5,6 +5,7 @@
 // counters the nodes report on /diagnostics.
 #include <diagnostic_msgs/DiagnosticArray.h>
 #include <gtest/gtest.h>
+#include <ros/master.h>
 #include <ros/ros.h>
 #include <rosgraph_msgs/Log.h>
 
@@ -57,6 +58,27 @@ class RosoutRecord {
     for (const rosgraph_msgs::Log& m : log_) n += matches(m);
     return n;
   }
+  /// Waits until every node the master lists as a /rosout publisher is connected to
+  /// this record: a message logged before its node connected is not seen (/rosout is
+  /// not latched), and a throttled one is not logged again.
+  bool waitConnected(double seconds) {
+    return waitFor(
+        [&] {
+          XmlRpc::XmlRpcValue request, response, payload;
+          request[0] = ros::this_node::getName();
+          if (!ros::master::execute("getSystemState", request, response, payload, false)) return false;
+          for (int i = 0; i < payload[0].size(); ++i) {
+            if (static_cast<std::string>(payload[0][i][0]) != "/rosout") continue;
+            int others = 0;  // this node's own publisher may not count as a connection
+            for (int j = 0; j < payload[0][i][1].size(); ++j)
+              others += static_cast<std::string>(payload[0][i][1][j]) != ros::this_node::getName();
+            return static_cast<int>(sub_.getNumPublishers()) >= others;
+          }
+          return false;
+        },
+        seconds);
+  }
+
   /// The first ERROR (or FATAL) message at position `from` or later that satisfies
   /// `matches`, waiting up to `seconds`; "" when none comes.
   std::string waitForError(size_t from, const std::function<bool(const rosgraph_msgs::Log&)>& matches, double seconds) {

@@ -17,8 +17,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <regex>
 #include <string>
 #include <vector>
@@ -66,6 +69,39 @@ TeamRun parse(const std::string& path) {
 }
 
 /// The last progress line at or before t, and the first at or after t.
+/// What robot `id` logged (its master's rosout.log, kept by ROAM_KEEP_LOGS=logs_dir) from
+/// t_from to t_to seconds after its first line, WARN and above plus the INFO lines of its
+/// consensus and follower, a repeated message once: put first in a failure message, since
+/// CI shows only the beginning of a long one.
+std::string logSummary(const std::string& logs_dir, const std::string& id, double t_from, double t_to) {
+  const std::regex line_re(R"(^([0-9]+\.[0-9]+) (INFO|WARN|ERROR|FATAL) (\S+) \[[^\]]*\] \[topics: [^\]]*\] (.*)$)");
+  const std::string dir = logs_dir + "/ros" + id.substr(std::string("robot").size());
+  std::string summary;
+  std::error_code error;
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(dir, error)) {
+    if (entry.path().filename() != "rosout.log" || entry.path().parent_path().filename() == "latest") continue;
+    std::ifstream in(entry.path());
+    std::string line, last_message;
+    std::optional<double> first;
+    std::smatch m;
+    while (std::getline(in, line)) {
+      if (!std::regex_match(line, m, line_re)) continue;
+      const double stamp = std::stod(m[1]);
+      if (!first) first = stamp;
+      const double t = stamp - *first;
+      const std::string node = m[3], message = m[4];
+      const bool wanted = m[2] != "INFO" || node.find("follower") != std::string::npos ||
+                          message.find("round") != std::string::npos;
+      if (t < t_from || t > t_to || !wanted || message == last_message) continue;
+      last_message = message;
+      char head[64];
+      std::snprintf(head, sizeof head, "%6.1f s %s ", t, m[2].str().c_str());
+      summary += head + node + ": " + message.substr(0, 200) + "\n";
+    }
+  }
+  return summary.empty() ? "(no log lines of " + id + " in " + dir + ")\n" : summary;
+}
+
 const Progress& lastBefore(const std::vector<Progress>& p, double t) {
   const Progress* found = &p.front();
   for (const Progress& x : p)
@@ -81,7 +117,9 @@ const Progress& firstAfter(const std::vector<Progress>& p, double t) {
 TEST(TeamMultimaster, SurvivesALinkCutAndAKilledRobot) {
   if (geteuid() != 0) GTEST_SKIP() << "scripts/team --netns needs root (network namespaces, nftables)";
   const std::string out = std::string(ROAM_TEST_OUTPUT_DIR) + "/team_multimaster_output.txt";
-  const std::string command = "bash " ROAM_REPOSITORY_DIR "/scripts/team --multimaster --netns --no-setup --robots 3"
+  const std::string logs = std::string(ROAM_TEST_OUTPUT_DIR) + "/team_multimaster_logs";
+  std::filesystem::remove_all(logs);
+  const std::string command = "ROAM_KEEP_LOGS=" + logs + " bash " ROAM_REPOSITORY_DIR "/scripts/team --multimaster --netns --no-setup --robots 3"
                               " --cut-link robot1:robot2:30:30 --kill-robot robot3:70 --seconds 130 > " + out + " 2>&1";
   roam::test::ChildProcess team({"bash", "-c", command});
   const std::optional<int> status = team.wait(kSeconds + 300.0);
@@ -99,7 +137,14 @@ TEST(TeamMultimaster, SurvivesALinkCutAndAKilledRobot) {
 
     const Progress& before_cut = lastBefore(p, kCutStart);
     const Progress& after_cut = firstAfter(p, kCutEnd);
-    EXPECT_GT(after_cut.driven - before_cut.driven, 1.0) << "stopped exploring while the link was down\n" << run.output;
+    std::string progress;
+    for (const Progress& x : p)
+      progress += "t " + std::to_string(static_cast<int>(x.t)) + " driven " + std::to_string(x.driven).substr(0, 5) +
+                  " round " + std::to_string(x.round) + "; ";
+    // The master starts a few seconds before the script's t = 0: the window is widened by 10 s.
+    EXPECT_GT(after_cut.driven - before_cut.driven, 1.0)
+        << "stopped exploring while the link was down\n" << progress << "\n"
+        << logSummary(logs, id, kCutStart - 5.0, kCutEnd + 10.0) << run.output;
     double longest = 0.0;
     for (size_t first = 0, k = 1; k < p.size(); ++k) {
       if (p[k].round != p[first].round) first = k;

@@ -1,9 +1,12 @@
 // A simulated team end to end (test/team.test): three robots with roam/Consensus (full
 // topology, collaborative) and one robot exploring alone in the same office at the same
-// time. After ~coverage_time seconds every robot's team map (team_octomap) must cover
-// more of the office's ground than the lone robot's map then; and each robot's map
-// discrepancy phi (consensus_stats phi_map, 6.2), averaged over 15 s, must be lower at
-// the end of ~budget seconds than around half of it. The coverage is compared before
+// time. Around ~coverage_time seconds (the mean over ~coverage_window) every robot's
+// team map (team_octomap) must cover more of the office's ground than the lone robot's
+// map then; and each robot's map discrepancy phi (consensus_stats phi_map, 6.2, on the
+// clamped team maps) must be lower over the last ~phi_window seconds of ~budget than
+// while the team explored (from when the team maps' mean coverage reached
+// ~explore_coverage_from until it reached ~explore_coverage_to), as the median of the
+// values of the integrations in each window. The coverage is compared before
 // the end because in the small office every robot that gets through the doors ends
 // near the same ~0.97 of observable ground: how fast it gets there is what a team changes.
 #include <diagnostic_msgs/DiagnosticArray.h>
@@ -12,10 +15,12 @@
 #include <roam/SemanticOctomap.h>
 #include <ros/ros.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -28,12 +33,31 @@ namespace {
 
 const std::vector<std::string> kTeam = {"robot1", "robot2", "robot3"};
 
-/// The newest team map and consensus statistics of one robot.
+/// phi_map of one integration, at the wall time the test first saw it.
+struct PhiSample {
+  ros::WallTime at;
+  double phi;
+};
+
+/// The newest team map and consensus statistics of one robot, and phi_map of each of its
+/// integrations.
 struct TeamRobot {
   std::mutex mutex;
   roam::SemanticOctomapConstPtr map;
   std::map<std::string, std::string> stats;
+  std::vector<PhiSample> phi_per_integration;
 };
+
+/// The median phi of the samples in [from, to); -1 without any.
+double medianPhi(const std::vector<PhiSample>& samples, const ros::WallTime& from, const ros::WallTime& to) {
+  std::vector<double> phi;
+  for (const PhiSample& s : samples)
+    if (s.at >= from && s.at < to) phi.push_back(s.phi);
+  if (phi.empty()) return -1.0;
+  std::sort(phi.begin(), phi.end());
+  const size_t n = phi.size();
+  return n % 2 ? phi[n / 2] : 0.5 * (phi[n / 2 - 1] + phi[n / 2]);
+}
 
 class Team : public ::testing::Test {
  protected:
@@ -48,8 +72,12 @@ class Team : public ::testing::Test {
       subs_.push_back(nh_.subscribe<diagnostic_msgs::DiagnosticArray>(
           "/" + id + "/consensus_stats", 1, [&r](const diagnostic_msgs::DiagnosticArray::ConstPtr& m) {
             std::lock_guard<std::mutex> lock(r.mutex);
+            const std::string integrations = r.stats["map_integrations"];
             r.stats.clear();
             for (const auto& kv : m->status.at(0).values) r.stats[kv.key] = kv.value;
+            // The statistics come every second, phi changes at each integration (t_m^pub).
+            if (r.stats.count("phi_map") && r.stats["map_integrations"] != integrations)
+              r.phi_per_integration.push_back({ros::WallTime::now(), std::stod(r.stats["phi_map"])});
           }));
     }
     spinner_.start();
@@ -85,12 +113,17 @@ class Team : public ::testing::Test {
     return roam::test::officeMetrics(tree, world).ground_coverage;
   }
 
-  /// One progress line: solo's and every team map's ground coverage, and phi.
-  void report(double t, const roam::sim::VoxelWorld& world) {
-    std::printf("t = %5.0f s  solo %.3f", t, soloCoverage(world));
-    for (const std::string& id : kTeam) std::printf("  %s %.3f phi %.3g", id.c_str(), teamCoverage(id, world), phi(id));
+  /// Solo's and every team map's ground coverage now, printed as one progress line with phi.
+  std::map<std::string, double> report(double t, const roam::sim::VoxelWorld& world) {
+    std::map<std::string, double> coverage{{"solo", soloCoverage(world)}};
+    std::printf("t = %5.0f s  solo %.3f", t, coverage["solo"]);
+    for (const std::string& id : kTeam) {
+      coverage[id] = teamCoverage(id, world);
+      std::printf("  %s %.3f phi %.3g", id.c_str(), coverage[id], phi(id));
+    }
     std::printf("\n");
     std::fflush(stdout);
+    return coverage;
   }
 
   ros::NodeHandle nh_;
@@ -116,40 +149,59 @@ TEST_F(Team, CoversMoreThanOneRobotAndAgreesMoreAtTheEnd) {
       60.0))
       << "not every consensus node publishes its statistics";
 
-  // phi changes at every integration (t_m^int = 5 s) with the evidence each robot just
-  // gathered: compare its mean over the window around half the budget with the mean over
-  // the last window.
-  const double window = 15.0;
+  // phi changes at every integration with the evidence each robot gathered in the round
+  // before: single rounds differ by 10x as the robots turn towards new ground or drive
+  // through known rooms, so each window holds several rounds and its median counts. The
+  // first window is the exploration, not a fixed time: a team that covers the office in
+  // 70 s would have both windows after it, where phi only creeps down.
+  double window = 60.0, explore_from = 0.5, explore_to = 0.9;
+  ros::NodeHandle("~").getParam("phi_window", window);
+  ros::NodeHandle("~").getParam("explore_coverage_from", explore_from);
+  ros::NodeHandle("~").getParam("explore_coverage_to", explore_to);
+  std::optional<ros::WallTime> exploring_from, exploring_to;
   const ros::WallTime start = ros::WallTime::now();
   auto elapsed = [&] { return (ros::WallTime::now() - start).toSec(); };
-  std::map<std::string, double> phi_mid, phi_end, coverage;
-  double solo = -1.0;
-  int mid_samples = 0, end_samples = 0;
+  // Coverage as the mean of the samples within coverage_window / 2 of coverage_time: a
+  // team map is published at each integration, so a single sample lags by up to a round.
+  double coverage_window = 30.0;
+  ros::NodeHandle("~").getParam("coverage_window", coverage_window);
+  std::map<std::string, double> coverage_sum;
+  int coverage_samples = 0;
   while (ros::ok() && elapsed() < budget) {
     ros::WallDuration(5.0).sleep();
     const double t = elapsed();
-    report(t, office);
-    if (solo < 0.0 && t >= coverage_time) {
-      solo = soloCoverage(office);
-      for (const std::string& id : kTeam) coverage[id] = teamCoverage(id, office);
+    const std::map<std::string, double> now = report(t, office);
+    if (std::fabs(t - coverage_time) <= coverage_window / 2) {
+      ++coverage_samples;
+      for (const auto& [id, c] : now) coverage_sum[id] += c;
     }
-    const bool mid = std::fabs(t - budget / 2) <= window / 2, end = t >= budget - window;
-    mid_samples += mid;
-    end_samples += end;
-    for (const std::string& id : kTeam) {
-      if (mid) phi_mid[id] += phi(id);
-      if (end) phi_end[id] += phi(id);
-    }
+    double team_coverage = 0.0;
+    for (const std::string& id : kTeam) team_coverage += now.at(id) / kTeam.size();
+    // A team map is up to a round old when sampled: the window opens a round earlier.
+    if (!exploring_from && team_coverage >= explore_from)
+      exploring_from = ros::WallTime::now() - ros::WallDuration(5.0);
+    if (!exploring_to && team_coverage >= explore_to) exploring_to = ros::WallTime::now();
   }
-  ASSERT_GT(mid_samples, 0);
-  ASSERT_GT(end_samples, 0);
-  ASSERT_GE(solo, 0.0);
+  ASSERT_GT(coverage_samples, 0);
+  ASSERT_TRUE(exploring_from && exploring_to) << "the team maps never covered " << explore_to << " of the ground";
+  const double solo = coverage_sum["solo"] / coverage_samples;
+  const ros::WallTime end_from = start + ros::WallDuration(budget - window), end_to = ros::WallTime::now();
   for (const std::string& id : kTeam) {
-    EXPECT_GT(coverage[id], solo) << id << "'s team map against the lone robot's map after " << coverage_time << " s";
-    std::printf("%s: phi %.3g around half-way, %.3g at the end; %.0f B/s sent\n", id.c_str(),
-                phi_mid[id] / mid_samples, phi_end[id] / end_samples, stat(id, "bytes_sent_per_s"));
-    EXPECT_LT(phi_end[id] / end_samples, phi_mid[id] / mid_samples) << id << ": phi at the end against half-way";
-    EXPECT_GT(phi_mid[id], 0.0) << id;
+    const double team = coverage_sum[id] / coverage_samples;
+    std::printf("%s: coverage %.3f against solo's %.3f around %.0f s\n", id.c_str(), team, solo, coverage_time);
+    EXPECT_GT(team, solo) << id << "'s team map against the lone robot's map around " << coverage_time << " s";
+    TeamRobot& r = robots_[id];
+    std::lock_guard<std::mutex> lock(r.mutex);
+    const double exploring = medianPhi(r.phi_per_integration, *exploring_from, *exploring_to),
+                 end = medianPhi(r.phi_per_integration, end_from, end_to);
+    std::printf("%s: median phi %.3g while exploring (%.0f-%.0f s), %.3g at the end; %s B/s sent; phi per integration:",
+                id.c_str(), exploring, (*exploring_from - start).toSec(), (*exploring_to - start).toSec(), end,
+                r.stats["bytes_sent_per_s"].c_str());
+    for (const PhiSample& p : r.phi_per_integration) std::printf(" %.0f:%.3g", (p.at - start).toSec(), p.phi);
+    std::printf("\n");
+    EXPECT_GT(exploring, 0.0) << id << ": no integration with a neighbour while the team explored";
+    EXPECT_GE(end, 0.0) << id << ": no integration at the end";
+    EXPECT_LT(end, exploring) << id << ": phi at the end against phi while the team explored";
   }
 }
 

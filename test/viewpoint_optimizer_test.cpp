@@ -299,6 +299,7 @@ std::unique_ptr<ros::AsyncSpinner> ViewpointOptimizerNode::spinner_;
 
 TEST_F(ViewpointOptimizerNode, WithoutAMapTheFrontierPathIsPassedOn) {
   ASSERT_TRUE(waitForOptimizers());
+  ASSERT_TRUE(log_->waitConnected(10.0)) << "not every node's /rosout is connected";  // the WARN comes once
   const nav_msgs::Path sent = frontierPath();
   const ros::Time stamp = send(sent);
   ASSERT_TRUE(roam::test::waitFor([&] { return has(out_->diagnostics, stamp) && has(out_->paths, stamp); }, 20.0));

@@ -59,8 +59,10 @@ void MapConsensus::checkMap(const SemanticOcTree& tree, const char* what) const 
                                 " has another resolution, K_s, palette or prior");
 }
 
-MapIntegration MapConsensus::integrate(const SemanticOcTree& own, const std::vector<NeighbourMap>& neighbours) {
+MapIntegration MapConsensus::integrate(const SemanticOcTree& own, const SemanticOcTree& sent,
+                                       const std::vector<NeighbourMap>& neighbours) {
   checkMap(own, "own map");
+  checkMap(sent, "sent map");
   const size_t n = neighbours.size();
   std::vector<LeafField> received;
   received.reserve(n);
@@ -75,18 +77,25 @@ MapIntegration MapConsensus::integrate(const SemanticOcTree& own, const std::vec
     received.push_back(expansion_.field(*neighbours[j].map));
     weights.push_back(graph_.weight(self_, robot));
   }
-  const LeafField own_field = expansion_.field(own);
-  std::vector<const LeafField*> fields{&own_field, &state_};
+  const LeafField own_field = expansion_.field(own), sent_field = expansion_.field(sent);
+  std::vector<const LeafField*> fields{&own_field, &state_, &sent_field};
   for (const LeafField& r : received) fields.push_back(&r);
 
   const int K = expansion_.numClasses();
   const bool evidence = options_.local_step == MapLocalStep::kEvidence;
   const double eps = options_.consensus_step, team = graph_.size();
   const double alpha = options_.gradient_step / (iterations_ + 1);
-  // phi of the team maps: h^j - h^i = |V| (s^j - s^i) for `evidence`.
-  const double phi_scale = evidence ? team * team : 1.0;
+  // phi of the team maps as teamMap() writes them: h = h_0 + |V| s for `evidence`, h
+  // itself for `gradient`, clamped. Where several robots saw a voxel the team map sits
+  // at a clamp and stays there when one robot's surface voxel flips between hits and
+  // misses; without the clamp phi would stay high for as long as the robots drive
+  // through ground the team has mapped.
+  const float team_scale = evidence ? static_cast<float>(team) : 1.0f, offset = evidence ? 1.0f : 0.0f;
+  auto team_value = [&](float state, int k) {
+    return std::clamp(offset * prior_[k] + team_scale * state, clamp_min_, clamp_max_);
+  };
   std::vector<double> phi(n, 0.0), gradient(K), sigma(K);
-  std::vector<float> mine(K), value(K);
+  std::vector<float> mine(K), mine_team(K), value(K), exchanged(K);
   std::vector<double> step(K);
   LeafField next(K);
   next.reserve(state_.size() + own_field.size());
@@ -94,36 +103,50 @@ MapIntegration MapConsensus::integrate(const SemanticOcTree& own, const std::vec
   forEachPiece(fields, [&](uint64_t start, uint64_t end, const long* cover) {
     const float* own_h = cover[0] >= 0 ? own_field.values(cover[0]) : nullptr;
     const float* state = cover[1] >= 0 ? state_.values(cover[1]) : nullptr;
+    const float* sent_h = cover[2] >= 0 ? sent_field.values(cover[2]) : nullptr;
     if (evidence && state == nullptr && n == 0) return;  // nothing to correct
-    // What this robot exchanges for the piece: s^i = y^i + e^i, or h^i.
+    // This robot's side of the step as its neighbours hold it, s^i = y^i + e^i (or
+    // h^i) when it sent, h_0 where its message left the piece unknown (s = 0).
     for (int k = 0; k < K; ++k) {
-      if (evidence)
-        mine[k] = (state ? state[k] : 0.0f) + (own_h ? own_h[k] - prior_[k] : 0.0f);
-      else
-        mine[k] = state ? state[k] : own_h ? own_h[k] : prior_[k];
+      const float h = sent_h ? sent_h[k] : prior_[k];
+      mine[k] = evidence ? h - prior_[k] : h;
+      mine_team[k] = team_value(mine[k], k);
     }
     // Line 4 in difference form, eps sum_j A_ij (h^j - h^i); a neighbour that does not
     // know the piece holds h_0 there (s = 0).
     std::fill(step.begin(), step.end(), 0.0);
     const double voxels = static_cast<double>(end - start);
     for (size_t j = 0; j < n; ++j) {
-      const float* theirs = cover[2 + j] >= 0 ? received[j].values(cover[2 + j]) : nullptr;
+      const float* theirs = cover[3 + j] >= 0 ? received[j].values(cover[3 + j]) : nullptr;
       double squared = 0.0;
       for (int k = 0; k < K; ++k) {
         const float t = theirs ? (evidence ? theirs[k] - prior_[k] : theirs[k]) : (evidence ? 0.0f : prior_[k]);
         const double d = static_cast<double>(t) - mine[k];
         step[k] += eps * weights[j] * d;
-        squared += d * d;
+        const double team_d = static_cast<double>(team_value(t, k)) - mine_team[k];
+        squared += team_d * team_d;
       }
-      phi[j] += weights[j] * phi_scale * squared * voxels;
+      phi[j] += weights[j] * squared * voxels;
     }
     if (evidence) {
-      // y^i(k+1) = y^i + the step: the corrections, apart from the robot's own evidence.
-      for (int k = 0; k < K; ++k) value[k] = static_cast<float>((state ? state[k] : 0.0) + step[k]);
+      // y^i(k+1) = y^i + the step: the corrections, apart from the robot's own evidence,
+      // such that s^i = y^i + e^i is a K_s vector (LogOddsExpansion) as the messages
+      // carry it. The neighbours only ever see truncated states; a remainder below the
+      // K_s largest classes that only this robot holds would stay in s^i, its message
+      // would differ from theirs in every voxel of more than K_s classes after every
+      // step, and those voxels would never stop moving (the deltas grew round by round
+      // with noisy labels).
+      for (int k = 0; k < K; ++k) {
+        const float e = own_h ? own_h[k] - prior_[k] : 0.0f;
+        exchanged[k] = prior_[k] + static_cast<float>((state ? state[k] : 0.0) + step[k]) + e;
+      }
+      expansion_.expand(expansion_.truncate(exchanged.data()), exchanged.data());
+      for (int k = 0; k < K; ++k) value[k] = exchanged[k] - (own_h ? own_h[k] : prior_[k]);
     } else {
       // Lines 6-11 at h~ = h + the step, towards log q_t^i, the own map (h_0 where it
       // knows nothing).
-      for (int k = 0; k < K; ++k) value[k] = static_cast<float>(mine[k] + step[k]);
+      const float* h = state ? state : own_h ? own_h : prior_.data();
+      for (int k = 0; k < K; ++k) value[k] = static_cast<float>(h[k] + step[k]);
       mapObjectiveGradient(value.data(), own_h ? own_h : prior_.data(), K, gradient.data(), sigma.data());
       for (int k = 0; k < K; ++k) value[k] += static_cast<float>(alpha * gradient[k]);
     }

@@ -10,12 +10,13 @@ NeighbourMapBuffer::NeighbourMapBuffer(const SemanticOcTreeOptions& map, const M
   map.validate();
 }
 
-void NeighbourMapBuffer::receive(int neighbour, uint64_t version, const uint8_t* data, size_t size) {
+void NeighbourMapBuffer::receive(int neighbour, uint64_t version, int64_t round, const uint8_t* data, size_t size) {
   const MapCodec::Decoded decoded = MapCodec::decode(data, size, limits_);
   auto it = neighbours_.find(neighbour);
   if (decoded.delta && (it == neighbours_.end() || it->second.version + 1 != version)) {
     const std::string known = it == neighbours_.end() ? "none" : std::to_string(it->second.version);
     if (it != neighbours_.end()) neighbours_.erase(it);
+    awaiting_full_.insert(neighbour);
     throw std::runtime_error("NeighbourMapBuffer: delta " + std::to_string(version) + " of robot " +
                              std::to_string(neighbour) + " without its base version (have " + known +
                              "); waiting for a full map");
@@ -28,18 +29,21 @@ void NeighbourMapBuffer::receive(int neighbour, uint64_t version, const uint8_t*
   } else {
     MapCodec::apply(decoded, *it->second.map);
   }
+  if (!decoded.delta) awaiting_full_.erase(neighbour);
   it->second.version = version;
+  it->second.round = round;
   it->second.fresh = true;
 }
 
-std::vector<NeighbourMap> NeighbourMapBuffer::takeFresh() {
-  std::vector<NeighbourMap> fresh;
-  for (auto& [robot, n] : neighbours_)
-    if (n.fresh) {
-      fresh.push_back({robot, n.map.get()});
-      n.fresh = false;
-    }
-  return fresh;
+NeighbourMapBuffer::RoundMaps NeighbourMapBuffer::takeRound(int64_t round) {
+  RoundMaps taken;
+  for (auto& [robot, n] : neighbours_) {
+    if (!n.fresh) continue;
+    if (n.round == round) taken.maps.push_back({robot, n.map.get()});
+    else taken.other_round.emplace_back(robot, n.round);
+    n.fresh = false;
+  }
+  return taken;
 }
 
 const SemanticOcTree* NeighbourMapBuffer::map(int neighbour) const {

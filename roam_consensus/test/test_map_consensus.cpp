@@ -10,6 +10,8 @@
 #include "roam_consensus/map_consensus.h"
 #include "roam_consensus/map_discrepancy.h"
 #include "roam_consensus/map_objective.h"
+#include "roam_consensus/map_sender.h"
+#include "roam_consensus/neighbour_map_buffer.h"
 
 namespace roam {
 namespace {
@@ -44,7 +46,8 @@ struct Team {
     for (int i = 0; i < graph.size(); ++i) {
       std::vector<NeighbourMap> n;
       for (int j : graph.neighbours(i)) n.push_back({j, exchanged[j].get()});
-      for (const auto& [j, phi_ij] : consensus[i].integrate(*own[i], n).discrepancy) phi += 0.5 * phi_ij;
+      for (const auto& [j, phi_ij] : consensus[i].integrate(*own[i], *exchanged[i], n).discrepancy)
+        phi += 0.5 * phi_ij;
     }
     return phi;
   }
@@ -133,6 +136,147 @@ TEST(MapConsensus, EvidenceFollowsDataArrivingDuringConsensus) {
   EXPECT_GT(compareMaps(*team.own[0], *expected).max_abs, 1.0);
 }
 
+/// max |sum_i s^i - sum_i e^i| over the leaves and classes (K_s = K: the exchanged maps
+/// are not truncated): what the corrections y^i added to the team's evidence.
+double evidenceSumGap(Team& team) {
+  const LogOddsExpansion expansion(team.map_options.palette, team.map_options.num_stored_classes);
+  const int K = expansion.numClasses();
+  const int robots = team.graph.size();
+  std::vector<LeafField> fields;
+  for (int i = 0; i < robots; ++i) {
+    team.consensus[i].exchangedMap(*team.own[i], *team.exchanged[i]);
+    fields.push_back(expansion.field(*team.exchanged[i]));
+  }
+  for (int i = 0; i < robots; ++i) fields.push_back(expansion.field(*team.own[i]));
+  std::vector<const LeafField*> pointers;
+  for (const LeafField& f : fields) pointers.push_back(&f);
+  std::vector<float> prior(K);
+  expansion.expand(team.central.prior(), prior.data());
+  double worst = 0.0;
+  forEachPiece(pointers, [&](uint64_t, uint64_t, const long* cover) {
+    for (int k = 0; k < K; ++k) {
+      double gap = 0.0;
+      for (int i = 0; i < 2 * robots; ++i)
+        if (cover[i] >= 0) gap += (i < robots ? 1.0 : -1.0) * (fields[i].values(cover[i])[k] - prior[k]);
+      worst = std::max(worst, std::fabs(gap));
+    }
+  });
+  return worst;
+}
+
+TEST(MapConsensus, EvidenceKeepsTheTeamsSumWhenRobotsObserveBetweenSendingAndIntegrating) {
+  // Real messages (MapSender deltas that leave out changes up to min_change,
+  // NeighbourMapBuffer) in rounds, eps_m = 1, and every robot observing more between
+  // sending its map and integrating: the step taken with the sent map keeps the sum of
+  // the robots' states at the sum of their evidence; taken with the robot's current
+  // state (what it would be without the sent copy) it adds or loses evidence.
+  for (const bool with_sent_map : {true, false}) {
+    MapConsensusOptions options;
+    options.consensus_step = 1.0;
+    Team team(CommunicationGraph::make(Topology::kRing, 4), options, 5);
+    MapSenderOptions sending;
+    sending.delta.min_change = 0.01f;
+    std::vector<std::unique_ptr<MapSender>> senders;
+    std::vector<std::unique_ptr<NeighbourMapBuffer>> buffers;
+    for (int i = 0; i < 4; ++i) {
+      senders.push_back(std::make_unique<MapSender>(team.map_options, sending));
+      buffers.push_back(std::make_unique<NeighbourMapBuffer>(team.map_options));
+    }
+    uint32_t seed = 70;
+    for (int round = 0; round < 40; ++round) {
+      for (int i = 0; i < 4; ++i) {
+        team.consensus[i].exchangedMap(*team.own[i], *team.exchanged[i]);
+        const MapMessage m = senders[i]->encode(*team.exchanged[i]);
+        for (int j : team.graph.neighbours(i)) buffers[j]->receive(i, m.version, round, m.payload.data(), m.payload.size());
+      }
+      if (round < 20)
+        for (int i = 0; i < 4; ++i) team.observe(i, 1.2 * i + 0.2 * round, 0.0, 1.2 * i + 0.2 * round + 1.6, 1.6, seed++);
+      for (int i = 0; i < 4; ++i) {
+        SemanticOcTree current(team.map_options);
+        team.consensus[i].exchangedMap(*team.own[i], current);
+        const SemanticOcTree& sent = with_sent_map ? senders[i]->receiversCopy() : current;
+        const NeighbourMapBuffer::RoundMaps maps = buffers[i]->takeRound(round);
+        ASSERT_EQ(maps.maps.size(), 2u);
+        team.consensus[i].integrate(*team.own[i], sent, maps.maps);
+      }
+    }
+    const double gap = evidenceSumGap(team);
+    RecordProperty(with_sent_map ? "sum_gap_with_sent_map" : "sum_gap_with_current_state", std::to_string(gap));
+    if (with_sent_map)
+      EXPECT_LE(gap, 1e-4);
+    else
+      EXPECT_GT(gap, 0.1);
+  }
+}
+
+TEST(MapConsensus, EvidenceStopsMovingWhereVoxelsHoldMoreClassesThanMessagesCarry) {
+  // Three robots see the same box with different labels: many voxels' summed evidence
+  // holds more than K_s = 3 of the 5 classes, and messages carry the 3 largest. Without
+  // new data the robots' states must come to rest, so that their deltas (MapSender,
+  // min_change 0.01) become empty, instead of moving every such voxel in every round.
+  Team team(CommunicationGraph::make(Topology::kFull, 3), MapConsensusOptions());
+  for (int i = 0; i < 3; ++i) team.observe(i, 0.0, 0.0, 3.0, 3.0, 90 + i);
+  std::vector<std::unique_ptr<MapSender>> senders;
+  std::vector<std::unique_ptr<NeighbourMapBuffer>> buffers;
+  for (int i = 0; i < 3; ++i) {
+    senders.push_back(std::make_unique<MapSender>(team.map_options));
+    buffers.push_back(std::make_unique<NeighbourMapBuffer>(team.map_options));
+  }
+  std::vector<size_t> largest;  // per round, the largest message of the three
+  for (int round = 0; round < 30; ++round) {
+    largest.push_back(0);
+    for (int i = 0; i < 3; ++i) {
+      team.consensus[i].exchangedMap(*team.own[i], *team.exchanged[i]);
+      const MapMessage m = senders[i]->encode(*team.exchanged[i]);
+      largest.back() = std::max(largest.back(), m.payload.size());
+      for (int j : team.graph.neighbours(i)) buffers[j]->receive(i, m.version, round, m.payload.data(), m.payload.size());
+    }
+    for (int i = 0; i < 3; ++i)
+      team.consensus[i].integrate(*team.own[i], senders[i]->receiversCopy(), buffers[i]->takeRound(round).maps);
+  }
+  std::string sizes;
+  for (size_t b : largest) sizes += " " + std::to_string(b);
+  RecordProperty("largest_message_per_round", sizes);
+  const size_t empty_delta = 100;  // a header and no leaves
+  for (int round = 10; round < 30; ++round) EXPECT_LT(largest[round], empty_delta) << "round " << round << ":" << sizes;
+}
+
+TEST(MapConsensus, PhiIsTheDiscrepancyOfTheClampedTeamMaps) {
+  // phi (6.2) between the team maps the robots plan on (teamMap: h_0 + |V| s, clamped).
+  // Where all three robots saw a box many times its team map sits at the clamps, and
+  // robot 0's new sightings there move its state but hardly its team map; on ground only
+  // robot 0 knows they move both. Brute force: A_01 sum |h^1 - h^0|^2 over teamMap()
+  // before the step, which must be well below the unclamped |V|^2 A_01 sum |s^1 - s^0|^2
+  // of the exchanged maps.
+  Team team(CommunicationGraph::make(Topology::kFull, 3), MapConsensusOptions(), 5);
+  for (int i = 0; i < 3; ++i)
+    for (int repeat = 0; repeat < 3; ++repeat) team.observe(i, 0.0, 0.0, 2.0, 2.0, 30 + i);
+  team.round();
+  EXPECT_LT(team.round(), 1e-6);  // eps_m = 1 on a full graph: one round agrees
+  team.observe(0, 0.0, 0.0, 2.0, 2.0, 40);
+  team.observe(0, 2.0, 0.0, 2.6, 2.0, 41);
+
+  std::vector<std::unique_ptr<SemanticOcTree>> maps;
+  for (int i = 0; i < 2; ++i) {
+    maps.push_back(std::make_unique<SemanticOcTree>(team.map_options));
+    team.consensus[i].teamMap(*team.own[i], *maps.back());
+  }
+  for (int i = 0; i < 3; ++i) team.consensus[i].exchangedMap(*team.own[i], *team.exchanged[i]);
+  const double weight = team.graph.weight(0, 1);
+  const double expected = weight * compareMaps(*maps[1], *maps[0]).squared;
+  const double unclamped = weight * 9.0 * compareMaps(*team.exchanged[1], *team.exchanged[0]).squared;
+  const MapIntegration step = team.consensus[0].integrate(
+      *team.own[0], *team.exchanged[0], {{1, team.exchanged[1].get()}, {2, team.exchanged[2].get()}});
+  double phi_01 = -1.0;
+  for (const auto& [j, phi] : step.discrepancy)
+    if (j == 1) phi_01 = phi;
+  RecordProperty("phi_01", std::to_string(phi_01));
+  RecordProperty("unclamped_phi_01", std::to_string(unclamped));
+  EXPECT_GT(expected, 1.0);
+  EXPECT_NEAR(phi_01, expected, 1e-4 * expected);
+  EXPECT_LT(expected, 0.5 * unclamped);
+}
+
 TEST(MapConsensus, DefaultEvidenceIsExactWhereGradientAveragesTheRobotsMaps) {
   // The measurement behind the default local step (README): after the same rounds,
   // `evidence` holds the centralised map, `gradient` the robots' average (each voxel
@@ -187,6 +331,7 @@ TEST(MapConsensus, GradientAgreesAndClimbsTowardsTheMeanOfTheRobotsLogOdds) {
   // about sigma_k alpha per step (measured: 0.51 after 100 rounds, 0.29 after 3000).
   MapConsensusOptions options;
   options.local_step = MapLocalStep::kGradient;
+  options.consensus_step = 0.1;  // Alg. 6 as printed, with Table 6.1's eps_m
   Team team(CommunicationGraph::make(Topology::kFull, 2), options, 5);  // K_s = K: the mean fits a message
   team.observe(0, 0.0, 0.0, 1.6, 1.6, 31);
   team.observe(1, 0.0, 0.0, 1.6, 1.6, 32);  // the same voxels, other observations
@@ -231,7 +376,7 @@ TEST(MapConsensus, UnknownSpaceOfANeighbourIsThePrior) {
   const octomap::OcTreeKey key = own.coordToKey(0.1, 0.1, 0.1), other = own.coordToKey(3.1, 0.1, 0.1);
   own.integrateHit(key, 2);
   neighbour.integrateHit(other, 4);
-  robot.integrate(own, {{1, &neighbour}});
+  robot.integrate(own, own, {{1, &neighbour}});  // it sent its own map (no state yet)
   robot.exchangedMap(own, out);
   const LogOddsExpansion expansion(test_maps::mapOptions().palette, 3);
   float h[5], h0[5], mixed[5];
@@ -250,12 +395,13 @@ TEST(MapConsensus, RefusesStrangersAndOtherMaps) {
   const CommunicationGraph line = CommunicationGraph::make(Topology::kLine, 3);
   MapConsensus robot(MapConsensusOptions(), test_maps::mapOptions(), line, 0);
   SemanticOcTree own(test_maps::mapOptions()), map(test_maps::mapOptions());
-  EXPECT_THROW(robot.integrate(own, {{2, &map}}), std::invalid_argument);  // not a neighbour
-  EXPECT_THROW(robot.integrate(own, {{1, &map}, {1, &map}}), std::invalid_argument);
+  EXPECT_THROW(robot.integrate(own, own, {{2, &map}}), std::invalid_argument);  // not a neighbour
+  EXPECT_THROW(robot.integrate(own, own, {{1, &map}, {1, &map}}), std::invalid_argument);
   SemanticOcTreeOptions other = test_maps::mapOptions();
   other.num_stored_classes = 2;
   SemanticOcTree wrong(other);
-  EXPECT_THROW(robot.integrate(own, {{1, &wrong}}), std::invalid_argument);
+  EXPECT_THROW(robot.integrate(own, own, {{1, &wrong}}), std::invalid_argument);
+  EXPECT_THROW(robot.integrate(own, wrong, {}), std::invalid_argument);
   EXPECT_THROW(robot.teamMap(own, wrong), std::invalid_argument);
   MapConsensusOptions bad;
   bad.consensus_step = 1.5;

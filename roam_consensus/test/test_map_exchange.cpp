@@ -10,6 +10,7 @@
 #include "consensus_test_maps.h"
 #include "roam_consensus/log_odds_expansion.h"
 #include "roam_consensus/map_discrepancy.h"
+#include "roam_consensus/map_rounds.h"
 #include "roam_consensus/map_sender.h"
 #include "roam_consensus/neighbour_map_buffer.h"
 
@@ -117,8 +118,8 @@ TEST(MapLink, DeltasKeepTheReceiversCopyWithinTheThreshold) {
     const MapMessage m = sender.encode(map), e = exact_sender.encode(map);
     EXPECT_EQ(m.version, static_cast<uint64_t>(step + 1));
     EXPECT_EQ(m.delta, step > 0);
-    buffer.receive(7, m.version, m.payload.data(), m.payload.size());
-    exact_buffer.receive(7, e.version, e.payload.data(), e.payload.size());
+    buffer.receive(7, m.version, step, m.payload.data(), m.payload.size());
+    exact_buffer.receive(7, e.version, step, e.payload.data(), e.payload.size());
     EXPECT_LE(compareMaps(*buffer.map(7), map).max_abs, 0.01 + 1e-6);
     EXPECT_EQ(compareMaps(*exact_buffer.map(7), map).max_abs, 0.0);  // min_change 0: exact
     // The last delta holds two of the five boxes.
@@ -126,12 +127,53 @@ TEST(MapLink, DeltasKeepTheReceiversCopyWithinTheThreshold) {
       EXPECT_LT(m.payload.size(), 0.5 * MapCodec::encode(map, MapEncodeOptions()).size());
     }
   }
-  // The buffer hands each neighbour once per integration.
-  const std::vector<NeighbourMap> fresh = buffer.takeFresh();
-  ASSERT_EQ(fresh.size(), 1u);
-  EXPECT_EQ(fresh[0].robot, 7);
-  EXPECT_EQ(fresh[0].map, buffer.map(7));
-  EXPECT_TRUE(buffer.takeFresh().empty());
+  // The buffer hands each neighbour once, in the round of its newest message.
+  const NeighbourMapBuffer::RoundMaps round = buffer.takeRound(4);
+  ASSERT_EQ(round.maps.size(), 1u);
+  EXPECT_EQ(round.maps[0].robot, 7);
+  EXPECT_EQ(round.maps[0].map, buffer.map(7));
+  EXPECT_TRUE(round.other_round.empty());
+  EXPECT_TRUE(buffer.takeRound(4).maps.empty());
+}
+
+TEST(MapLink, ARoundTakesOnlyTheMapsSentForIt) {
+  // Robot 1's map is of round 7; robot 2's came for round 6 (too late for it) or its
+  // clock is behind: integrating it in round 7 would pair it with another map than
+  // robot 2 pairs ours with.
+  const SemanticOcTreeOptions o = test_maps::mapOptions();
+  SemanticOcTree map(o);
+  test_maps::apply(test_maps::observeBox(map, 0.0, 0.0, 1.0, 1.0, 90), map);
+  MapSender one(o), two(o);
+  const MapMessage m1 = one.encode(map), m2 = two.encode(map);
+  NeighbourMapBuffer buffer(o);
+  buffer.receive(1, m1.version, 7, m1.payload.data(), m1.payload.size());
+  buffer.receive(2, m2.version, 6, m2.payload.data(), m2.payload.size());
+  const NeighbourMapBuffer::RoundMaps round = buffer.takeRound(7);
+  ASSERT_EQ(round.maps.size(), 1u);
+  EXPECT_EQ(round.maps[0].robot, 1);
+  ASSERT_EQ(round.other_round.size(), 1u);
+  EXPECT_EQ(round.other_round[0], std::make_pair(2, int64_t{6}));
+  const NeighbourMapBuffer::RoundMaps next = buffer.takeRound(7);
+  EXPECT_TRUE(next.maps.empty());
+  EXPECT_TRUE(next.other_round.empty());
+  EXPECT_NE(buffer.map(2), nullptr);  // the copy stays for the deltas after it
+}
+
+TEST(MapRounds, StampsNameTheRoundTheyStart) {
+  const MapRounds rounds(5.0, 2.5);
+  EXPECT_EQ(rounds.roundAt(1797190652.3), 359438130);
+  EXPECT_EQ(rounds.roundAt(-0.1), -1);
+  EXPECT_DOUBLE_EQ(rounds.start(359438130), 1797190650.0);
+  EXPECT_EQ(rounds.roundOfStamp(1797190650.0), std::optional<int64_t>(359438130));
+  EXPECT_EQ(rounds.roundOfStamp(1797190650.0004), std::optional<int64_t>(359438130));
+  EXPECT_FALSE(rounds.roundOfStamp(1797190651.0));  // another t_m^pub, or no rounds
+  EXPECT_FALSE(rounds.roundOfStamp(std::nan("")));
+  EXPECT_FALSE(rounds.roundOfStamp(1e300));
+  const MapRounds fast(0.5, 0.25);
+  EXPECT_EQ(fast.roundOfStamp(fast.start(3594381301)), std::optional<int64_t>(3594381301));
+  EXPECT_THROW(MapRounds(0.0, 0.1), std::invalid_argument);
+  EXPECT_THROW(MapRounds(5.0, 5.0), std::invalid_argument);
+  EXPECT_THROW(MapRounds(5.0, 0.0), std::invalid_argument);
 }
 
 TEST(MapLink, AMissedDeltaWaitsForTheNextFullMap) {
@@ -150,36 +192,62 @@ TEST(MapLink, AMissedDeltaWaitsForTheNextFullMap) {
   EXPECT_TRUE(messages[1].delta);
   EXPECT_TRUE(messages[2].delta);
   EXPECT_FALSE(messages[3].delta);  // version 4 = 1 + full_period
-  // A delta before any full map, then a gap (version 2 lost).
-  EXPECT_THROW(buffer.receive(1, 2, messages[1].payload.data(), messages[1].payload.size()), std::runtime_error);
-  buffer.receive(1, 1, messages[0].payload.data(), messages[0].payload.size());
-  EXPECT_THROW(buffer.receive(1, 3, messages[2].payload.data(), messages[2].payload.size()), std::runtime_error);
+  // A delta before any full map, then a gap (version 2 lost): the buffer asks robot 1
+  // for a full map until one comes.
+  EXPECT_TRUE(buffer.awaitingFullMap().empty());
+  EXPECT_THROW(buffer.receive(1, 2, 0, messages[1].payload.data(), messages[1].payload.size()), std::runtime_error);
+  EXPECT_EQ(buffer.awaitingFullMap(), std::vector<int>{1});
+  buffer.receive(1, 1, 0, messages[0].payload.data(), messages[0].payload.size());
+  EXPECT_TRUE(buffer.awaitingFullMap().empty());
+  EXPECT_THROW(buffer.receive(1, 3, 0, messages[2].payload.data(), messages[2].payload.size()), std::runtime_error);
   EXPECT_EQ(buffer.map(1), nullptr);
-  EXPECT_TRUE(buffer.takeFresh().empty());
-  buffer.receive(1, 4, messages[3].payload.data(), messages[3].payload.size());
+  EXPECT_EQ(buffer.awaitingFullMap(), std::vector<int>{1});
+  EXPECT_TRUE(buffer.takeRound(0).maps.empty());
+  buffer.receive(1, 4, 0, messages[3].payload.data(), messages[3].payload.size());
+  EXPECT_TRUE(buffer.awaitingFullMap().empty());
   EXPECT_LE(compareMaps(*buffer.map(1), map).max_abs, 0.01 + 1e-6);
   // Garbage and maps of other parameters leave the copy alone.
   const SemanticOcTree* before = buffer.map(1);
   const std::vector<uint8_t> garbage(40, 7);
-  EXPECT_THROW(buffer.receive(1, 5, garbage.data(), garbage.size()), std::runtime_error);
+  EXPECT_THROW(buffer.receive(1, 5, 0, garbage.data(), garbage.size()), std::runtime_error);
   SemanticOcTreeOptions other = o;
   other.resolution = 0.1;
   SemanticOcTree other_map(other);
   other_map.integrateHit(other_map.coordToKey(0.0, 0.0, 0.0), 1);
   const std::vector<uint8_t> foreign = MapCodec::encode(other_map, MapEncodeOptions());
-  EXPECT_THROW(buffer.receive(1, 5, foreign.data(), foreign.size()), std::runtime_error);
+  EXPECT_THROW(buffer.receive(1, 5, 0, foreign.data(), foreign.size()), std::runtime_error);
   EXPECT_EQ(buffer.map(1), before);
   EXPECT_LE(compareMaps(*buffer.map(1), map).max_abs, 0.01 + 1e-6);
   buffer.forget(1);
   EXPECT_EQ(buffer.map(1), nullptr);
   // After restart() (the neighbour came back) the next message is full again.
   sender.restart();
+  EXPECT_GT(sender.receiversCopy().getNumLeafNodes(), 0u);  // what the receivers hold until then
   const MapMessage again = sender.encode(map);
   EXPECT_EQ(again.version, 5u);
   EXPECT_EQ(sender.version(), 5u);
   EXPECT_FALSE(again.delta);
-  buffer.receive(1, again.version, again.payload.data(), again.payload.size());
+  buffer.receive(1, again.version, 0, again.payload.data(), again.payload.size());
   EXPECT_LE(compareMaps(*buffer.map(1), map).max_abs, 0.0);
+}
+
+TEST(MapLink, WithoutAPeriodOnlyTheFirstMapAndThoseAfterARestartAreFull) {
+  // The default: a receiver that missed a delta asks for a full map (roam/Consensus
+  // restarts the sender), so none is sent by the calendar.
+  const SemanticOcTreeOptions o = test_maps::mapOptions();
+  EXPECT_EQ(MapSenderOptions().full_period, 0);
+  MapSender sender(o);
+  SemanticOcTree map(o);
+  std::vector<bool> full;
+  for (int step = 0; step < 30; ++step) {
+    test_maps::apply(test_maps::observeBox(map, 0.2 * step, 0.0, 0.2 * step + 1.0, 1.0, 100 + step), map);
+    if (step == 20) sender.restart();
+    full.push_back(!sender.encode(map).delta);
+  }
+  for (int step = 0; step < 30; ++step) EXPECT_EQ(full[step], step == 0 || step == 20) << "message " << step + 1;
+  MapSenderOptions negative;
+  negative.full_period = -1;
+  EXPECT_THROW(MapSender(o, negative), std::invalid_argument);
 }
 
 TEST(CompareMaps, UnknownSpaceIsThePrior) {

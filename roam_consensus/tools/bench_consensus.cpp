@@ -10,11 +10,16 @@
 //   team_map_ms, exchanged_map_ms     writing robot 0's team map / its exchanged map
 //   delta_message_bytes               robot 0's next message after that integration (the
 //                                     consensus step moved every leaf it shares)
-//   delta_bytes_round_N               a delta of robot 0 after N further rounds of the two
-//                                     robots with no new data (messages shrink as they agree)
 //   state_cubes, state_mb             robot 0's consensus state
+//   delta_bytes_per_round_eps_E       robot 0's messages in 15 rounds of the two robots from
+//                                     their own maps, no new data, eps_m = E (they shrink as
+//                                     the robots agree), and quiet_from_round_eps_E, the
+//                                     round from which both send < 1 % of their first
 //   map_error_evidence / _gradient    max |h - h_central| of the team maps of 3 robots on a
 //                                     line with disjoint 4 x 4 m areas after 300 rounds
+//   map_error_in_rounds_eps_E         the same for `evidence` with eps_m = E, and
+//   map_error_free_running_eps_E      with the robots taking turns, each pairing its
+//                                     current state with the neighbours' newest maps
 //   frontier_plan_ms                  Alg. 7 line 1 for 6 robots on robot 0's map
 //   plan_first_iter_ms                one Alg. 7 iteration of robot 0 (6 robots, T = 5,
 //                                     5 neighbour plans, Exp-2D viewpoint objective with
@@ -113,11 +118,45 @@ double timed(F&& f) {
   return 1e3 * (now() - t0);
 }
 
-/// max |h - h_central| after 300 synchronous rounds of 3 robots on a line.
-double localStepError(MapLocalStep step, const std::vector<Box>& boxes) {
-  const CommunicationGraph line = CommunicationGraph::make(Topology::kLine, 3);
+/// Robots 0 and 1 (full topology) start apart, then send and integrate in rounds with
+/// no new data and no periodic full map; prints the bytes of robot 0's message per
+/// round and the round from which both send less than 1 % of their first message.
+void deltaBytesPerRound(const SemanticOcTree& own, const SemanticOcTree& neighbour, double eps) {
+  const CommunicationGraph pair = CommunicationGraph::make(Topology::kFull, 2);
   MapConsensusOptions options;
-  options.local_step = step;
+  options.consensus_step = eps;
+  MapConsensus robot0(options, mapOptions(), pair, 0), robot1(options, mapOptions(), pair, 1);
+  MapSenderOptions sending;
+  sending.full_period = 1000;
+  MapSender s0(mapOptions(), sending), s1(mapOptions(), sending);
+  NeighbourMapBuffer b0(mapOptions()), b1(mapOptions());
+  SemanticOcTree exchanged0(mapOptions()), exchanged1(mapOptions());
+  std::printf("delta_bytes_per_round_eps_%.1f:", eps);
+  size_t first = 0;
+  int quiet_from = -1;
+  for (int round = 1; round <= 15; ++round) {
+    robot0.exchangedMap(own, exchanged0);
+    robot1.exchangedMap(neighbour, exchanged1);
+    const MapMessage m0 = s0.encode(exchanged0), m1 = s1.encode(exchanged1);
+    b1.receive(0, m0.version, round, m0.payload.data(), m0.payload.size());
+    b0.receive(1, m1.version, round, m1.payload.data(), m1.payload.size());
+    robot0.integrate(own, s0.receiversCopy(), b0.takeRound(round).maps);
+    robot1.integrate(neighbour, s1.receiversCopy(), b1.takeRound(round).maps);
+    const size_t larger = std::max(m0.payload.size(), m1.payload.size());
+    if (round == 1) first = larger;
+    if (larger >= first / 100) quiet_from = -1;
+    else if (quiet_from < 0) quiet_from = round;
+    std::printf(" %zu", m0.payload.size());
+  }
+  std::printf("\nquiet_from_round_eps_%.1f: %d\n", eps, quiet_from);
+}
+
+/// max |h - h_central| of the team maps of 3 robots on a line after 300 rounds. In
+/// rounds every robot integrates the maps its neighbours sent for the round with the one
+/// it sent itself; `free_running`: the robots take turns (timers out of step), each
+/// pairing its current state with its neighbours' newest maps.
+double teamMapError(const MapConsensusOptions& options, bool free_running, const std::vector<Box>& boxes) {
+  const CommunicationGraph line = CommunicationGraph::make(Topology::kLine, 3);
   std::vector<std::unique_ptr<SemanticOcTree>> own, exchanged;
   std::vector<MapConsensus> consensus;
   SemanticOcTree central(mapOptions());
@@ -128,12 +167,20 @@ double localStepError(MapLocalStep step, const std::vector<Box>& boxes) {
     observe(*own[i], boxes, -6.0 + 4.0 * i, -2.0 + 4.0 * i, -2.0, 2.0, 100 + i);
     observe(central, boxes, -6.0 + 4.0 * i, -2.0 + 4.0 * i, -2.0, 2.0, 100 + i);
   }
+  const auto integrate = [&](int i) {
+    std::vector<NeighbourMap> n;
+    for (int j : line.neighbours(i)) n.push_back({j, exchanged[j].get()});
+    consensus[i].integrate(*own[i], *exchanged[i], n);
+  };
   for (int k = 0; k < 300; ++k) {
-    for (int i = 0; i < 3; ++i) consensus[i].exchangedMap(*own[i], *exchanged[i]);
-    for (int i = 0; i < 3; ++i) {
-      std::vector<NeighbourMap> n;
-      for (int j : line.neighbours(i)) n.push_back({j, exchanged[j].get()});
-      consensus[i].integrate(*own[i], n);
+    if (free_running) {
+      for (int i = 0; i < 3; ++i) {
+        for (int j = 0; j < 3; ++j) consensus[j].exchangedMap(*own[j], *exchanged[j]);
+        integrate(i);
+      }
+    } else {
+      for (int i = 0; i < 3; ++i) consensus[i].exchangedMap(*own[i], *exchanged[i]);
+      for (int i = 0; i < 3; ++i) integrate(i);
     }
   }
   double worst = 0.0;
@@ -165,17 +212,19 @@ int main() {
   const CommunicationGraph pair = CommunicationGraph::make(Topology::kFull, 2);
   MapConsensus robot0(MapConsensusOptions(), mapOptions(), pair, 0), robot1(MapConsensusOptions(), mapOptions(), pair, 1);
   SemanticOcTree exchanged1(mapOptions()), exchanged0(mapOptions()), team0(mapOptions());
-  robot1.integrate(neighbour, {});
+  robot1.integrate(neighbour, neighbour, {});
   const double exchanged_ms = timed([&] { robot1.exchangedMap(neighbour, exchanged1); });
   MapSender sender1(mapOptions()), sender0(mapOptions());
   MapMessage message;
   const double encode_ms = timed([&] { message = sender1.encode(exchanged1); });
   NeighbourMapBuffer buffer0(mapOptions());
-  const double receive_ms = timed([&] { buffer0.receive(1, message.version, message.payload.data(), message.payload.size()); });
+  const double receive_ms =
+      timed([&] { buffer0.receive(1, message.version, 1, message.payload.data(), message.payload.size()); });
   robot0.exchangedMap(own, exchanged0);
   sender0.encode(exchanged0);  // the full first message
   MapIntegration integration;
-  const double integrate_ms = timed([&] { integration = robot0.integrate(own, buffer0.takeFresh()); });
+  const double integrate_ms =
+      timed([&] { integration = robot0.integrate(own, sender0.receiversCopy(), buffer0.takeRound(1).maps); });
   const double team_ms = timed([&] { robot0.teamMap(own, team0); });
   robot0.exchangedMap(own, exchanged0);
   const MapMessage delta = sender0.encode(exchanged0);
@@ -183,25 +232,19 @@ int main() {
   std::printf("map_integrate_ms: %.1f\nteam_map_ms: %.1f\nexchanged_map_ms: %.1f\n", integrate_ms, team_ms, exchanged_ms);
   std::printf("delta_message_bytes: %zu\n", delta.payload.size());
   std::printf("state_cubes: %zu\nstate_mb: %.1f\n", robot0.state().size(), robot0.state().memoryBytes() / 1048576.0);
-  {  // both robots exchange and integrate, no new data
-    MapSender s0(mapOptions()), s1(mapOptions());
-    NeighbourMapBuffer b0(mapOptions()), b1(mapOptions());
-    for (int round = 1; round <= 20; ++round) {
-      robot0.exchangedMap(own, exchanged0);
-      robot1.exchangedMap(neighbour, exchanged1);
-      const MapMessage m0 = s0.encode(exchanged0), m1 = s1.encode(exchanged1);
-      b1.receive(0, m0.version, m0.payload.data(), m0.payload.size());
-      b0.receive(1, m1.version, m1.payload.data(), m1.payload.size());
-      robot0.integrate(own, b0.takeFresh());
-      robot1.integrate(neighbour, b1.takeFresh());
-      if (round == 2 || round == 5 || round == 10 || round == 20)
-        std::printf("delta_bytes_round_%d: %zu\n", round, m0.payload.size());
-    }
-  }
+  for (const double eps : {0.1, 0.5, 1.0}) deltaBytesPerRound(own, neighbour, eps);
 
-  // --- Which local step: distance to the centralised map.
-  std::printf("map_error_evidence: %.2e\n", localStepError(MapLocalStep::kEvidence, boxes));
-  std::printf("map_error_gradient: %.2f\n", localStepError(MapLocalStep::kGradient, boxes));
+  // --- Which local step: distance to the centralised map; and why rounds.
+  MapConsensusOptions gradient;
+  gradient.local_step = MapLocalStep::kGradient;
+  std::printf("map_error_evidence: %.2e\n", teamMapError(MapConsensusOptions(), false, boxes));
+  std::printf("map_error_gradient: %.2f\n", teamMapError(gradient, false, boxes));
+  for (const double eps : {0.1, 1.0}) {
+    MapConsensusOptions options;
+    options.consensus_step = eps;
+    std::printf("map_error_in_rounds_eps_%.1f: %.2e\nmap_error_free_running_eps_%.1f: %.2f\n", eps,
+                teamMapError(options, false, boxes), eps, teamMapError(options, true, boxes));
+  }
 
   // --- Team planning: robot 0 of six (full topology), T = 5, on its own map.
   GridProjectionOptions band;

@@ -6,3 +6,6 @@ std_msgs/Header header
 string robot_id
 # One entry per robot of the team, in the team order of the team configuration.
 LedgerEntryMessage[] entries
+# Robots whose map messages the sender cannot follow any more (a delta came without the
+# version before it, e.g. after a lost message): each of them sends its next map full.
+string[] full_map_from

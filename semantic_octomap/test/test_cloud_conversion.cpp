@@ -1,10 +1,12 @@
 // PointCloud2 <-> LabelledCloud (roam/SemanticMapping's input): what fromPointCloud2
-// reads back and which clouds it refuses.
+// reads back and which clouds it refuses; surfacePointsFromPointCloud2 (roam/PathFollower's
+// obstacle_cloud) the same for the surface points alone.
 #include <gtest/gtest.h>
 
 #include <limits>
-#include <utility>
 #include <stdexcept>
+#include <utility>
+#include <vector>
 
 #include "semantic_octomap/ros/cloud_conversion.h"
 
@@ -35,6 +37,47 @@ TEST(CloudConversion, ReadsBackPointsLabelsAndColours) {
   EXPECT_EQ(back.colours[0].b, 30);
 }
 
+TEST(CloudConversion, SurfacePointsNeedNoLabel) {
+  sensor_msgs::PointCloud2 msg = sampleCloud();
+  field(msg, "label").name = "intensity";
+  EXPECT_THROW(fromPointCloud2(msg), std::invalid_argument);
+  const std::vector<octomap::point3d> points = surfacePointsFromPointCloud2(msg);
+  ASSERT_EQ(points.size(), 2u);
+  EXPECT_EQ(points[0].y(), 2.0f);
+  EXPECT_EQ(points[1].x(), -1.0f);
+  EXPECT_EQ(points[1].z(), 0.0f);
+}
+
+TEST(CloudConversion, SurfacePointsLeaveOutTheEndsOfFreeRays) {
+  LabelledCloud cloud;
+  cloud.push_back({1.0f, 0.0f, 0.5f}, 2, {0, 0, 0});
+  cloud.push_back({10.0f, 0.0f, 0.5f}, kFreeClassId, {0, 0, 0});  // no return within range
+  cloud.push_back({0.0f, 3.0f, 0.5f}, 7, {0, 0, 0});
+  const std::vector<octomap::point3d> points = surfacePointsFromPointCloud2(toPointCloud2(cloud, std_msgs::Header()));
+  ASSERT_EQ(points.size(), 2u);
+  EXPECT_EQ(points[0].x(), 1.0f);
+  EXPECT_EQ(points[1].y(), 3.0f);
+}
+
+TEST(CloudConversion, SurfacePointsRefuseWhatTheLabelledReaderRefuses) {
+  sensor_msgs::PointCloud2 short_data = sampleCloud();
+  short_data.data.resize(short_data.data.size() - 1);
+  sensor_msgs::PointCloud2 integer_x = sampleCloud();
+  field(integer_x, "x").datatype = sensor_msgs::PointField::INT32;
+  sensor_msgs::PointCloud2 no_z = sampleCloud();
+  field(no_z, "z").name = "w";
+  sensor_msgs::PointCloud2 beyond = sampleCloud();
+  field(beyond, "y").offset = 18;
+  sensor_msgs::PointCloud2 big_endian = sampleCloud();
+  big_endian.is_bigendian = true;
+  sensor_msgs::PointCloud2 real_label = sampleCloud();
+  field(real_label, "label").datatype = sensor_msgs::PointField::FLOAT32;
+  for (const sensor_msgs::PointCloud2& bad : {short_data, integer_x, no_z, beyond, big_endian, real_label}) {
+    EXPECT_THROW(surfacePointsFromPointCloud2(bad), std::invalid_argument);
+    EXPECT_THROW(fromPointCloud2(bad), std::invalid_argument);
+  }
+}
+
 // Found by scripts/fuzz cloud_conversion: offset + 4 wrapped around in 32 bits, so an
 // rgb offset near 2^32 passed the point_step check and the colour was read 4 GB away.
 TEST(CloudConversion, RefusesFieldsBeyondThePointWhateverTheirOffset) {
@@ -63,6 +106,7 @@ TEST(CloudConversion, EmptyCloudsOfAnyShapeAreEmpty) {
     }
     const LabelledCloud back = fromPointCloud2(msg);
     EXPECT_EQ(back.size(), 0u);
+    EXPECT_TRUE(surfacePointsFromPointCloud2(msg).empty());
   }
 }
 

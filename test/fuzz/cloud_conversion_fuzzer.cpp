@@ -1,6 +1,7 @@
 // libFuzzer target: a labelled cloud as roam/SemanticMapping takes it in (onCloud),
-// from the bytes of a serialized sensor_msgs/PointCloud2. fromPointCloud2 either
-// returns the labelled points or throws std::invalid_argument, without a crash or a
+// and the points alone as roam/PathFollower takes them (obstacle_cloud), from the bytes
+// of a serialized sensor_msgs/PointCloud2. fromPointCloud2 and surfacePointsFromPointCloud2
+// either return the points or throw std::invalid_argument, without a crash or a
 // sanitizer report. Built and run by scripts/fuzz.
 #include <sensor_msgs/PointCloud2.h>
 
@@ -16,6 +17,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   if (!roam::fuzz::fromBytes(data, size, msg)) return 0;
   try {
     roam::fromPointCloud2(msg);
+  } catch (const std::invalid_argument&) {
+  }
+  try {
+    roam::surfacePointsFromPointCloud2(msg);
   } catch (const std::invalid_argument&) {
   }
   return 0;

@@ -74,7 +74,9 @@ void writeTeamSeeds(const std::string& dir) {
   write(dir + "/team_messages/plan.bin", tagged(roam::fuzz::kPlanTag, plan_msg));
   roam::Ledger ledger(node.ledger, static_cast<int>(node.robots.size()), roam::fuzz::kPeer, 2, 0.0);
   ledger.update(true, 0.5);  // the peer is ready for round 1
-  write(dir + "/team_messages/ledger.bin", tagged(roam::fuzz::kLedgerTag, roam::ledgerToMsg(ledger.publish(), peer)));
+  roam::LedgerMessage ledger_msg = roam::ledgerToMsg(ledger.publish(), peer);
+  ledger_msg.full_map_from = {node.robots.front()};  // the peer missed one of our deltas
+  write(dir + "/team_messages/ledger.bin", tagged(roam::fuzz::kLedgerTag, ledger_msg));
 }
 
 void writeCloudSeeds(const std::string& dir) {

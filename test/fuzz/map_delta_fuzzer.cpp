@@ -1,8 +1,8 @@
 // libFuzzer target: a peer's map message as roam/Consensus takes it in (onPeerMap,
 // then onMapIntegrate), from the bytes of a serialized roam/SemanticOctomap: the
-// message gate, checkMapMessage, NeighbourMapBuffer::receive onto the peer's copy (a delta
-// of version 2 applies to the version 1 the robot holds) and one MapConsensus
-// integration with the team map. A message the gate admits is either refused with
+// message gate, checkMapMessage, the round of its stamp, NeighbourMapBuffer::receive onto
+// the peer's copy (a delta of version 2 applies to the version 1 the robot holds, both of
+// the message's round) and one MapConsensus integration of that round with the team map. A message the gate admits is either refused with
 // std::runtime_error or integrated, without a crash, a sanitizer report or another
 // exception. Built and run by scripts/fuzz.
 #include <roam/SemanticOctomap.h>
@@ -45,15 +45,18 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   limits.max_body_bytes = 1u << 20;  // keeps every run fast (map_codec fuzzes the limit)
   roam::NeighbourMapBuffer received(options, limits);
   const roam::MapMessage& base = peerVersion1();
-  received.receive(*sender, base.version, base.payload.data(), base.payload.size());
+  const roam::MapRounds rounds(node.map_publish_period, node.map_integrate_delay);
+  int64_t round = 0;
   try {
     roam::checkMapMessage(msg, options);
-    received.receive(*sender, msg.map_version, msg.data.data(), msg.data.size());
+    round = roam::mapRoundFromMsg(msg, rounds);
+    received.receive(*sender, base.version, round, base.payload.data(), base.payload.size());
+    received.receive(*sender, msg.map_version, round, msg.data.data(), msg.data.size());
   } catch (const std::runtime_error&) {
     return 0;
   }
   roam::MapConsensus consensus(node.map, options, roam::fuzz::teamGraph(), node.self);
-  consensus.integrate(own(), received.takeFresh());
+  consensus.integrate(own(), own(), received.takeRound(round).maps);
   roam::SemanticOcTree team(options);
   consensus.teamMap(own(), team);
   return 0;

@@ -31,7 +31,12 @@ MapLocalStep mapLocalStepFromString(const std::string& name);
 /// (roam_consensus), measured by test_map_consensus and bench_consensus.
 struct MapConsensusOptions {
   MapLocalStep local_step = MapLocalStep::kEvidence;
-  double consensus_step = 0.1;  ///< eps_m (Table 6.1)
+  /// eps_m. Table 6.1 has 0.1: a pair of robots then closes a tenth of its gap per
+  /// round, and every shared leaf moves by more than MapSenderOptions::min_change for
+  /// tens of rounds, so every delta holds the whole shared map. In rounds (MapRounds)
+  /// 1 is exact averaging on a full graph (Metropolis A_ii = 1/|V|) and the fastest
+  /// step on the others: bench_consensus measures the bytes per round of both.
+  double consensus_step = 1.0;
   double gradient_step = 1.0;   ///< alpha_m^(k) = gradient_step / (k + 1) (Table 6.1: 1 / (k + 1)); `gradient` only
 
   /// Throws std::invalid_argument unless 0 <= eps_m <= 1 (then the step is a convex
@@ -39,7 +44,7 @@ struct MapConsensusOptions {
   void validate() const;
 };
 
-/// A neighbour's exchanged map for one integration (NeighbourMapBuffer::takeFresh).
+/// A neighbour's exchanged map for one integration (NeighbourMapBuffer::takeRound).
 struct NeighbourMap {
   int robot;
   const SemanticOcTree* map;
@@ -47,31 +52,39 @@ struct NeighbourMap {
 
 struct MapIntegration {
   /// Per integrated neighbour j: phi_ij = A_ij sum over voxels |h^j - h^i|^2 (6.2)
-  /// between the two robots' team maps before the step (unknown = h_0; a pruned leaf
-  /// counts its voxels).
+  /// between the two robots' team maps before the step, clamped as teamMap() writes
+  /// them (unknown = h_0; a pruned leaf counts its voxels).
   std::vector<std::pair<int, double>> discrepancy;
 };
 
-/// Alg. 6 on the leaves of semantic octrees, one robot's side. Every t_m^int the robot
-/// integrates the maps its neighbours sent since the last integration (Sec. 6.6.1):
-/// over the union of its own and the received leaves, unknown space being the prior
-/// h_0 of the trees (the value they give a new voxel, DESIGN §5), the consensus step in
-/// difference form h_i + eps_m sum_j A_ij (h_j - h_i) (line 4), then the local step.
+/// Alg. 6 on the leaves of semantic octrees, one robot's side. Every round (MapRounds)
+/// the robot integrates the maps its neighbours sent for the round (Sec. 6.6.1): over
+/// the union of the leaves, unknown space being the prior h_0 of the trees (the value
+/// they give a new voxel, DESIGN §5), the consensus step in difference form
+/// h_i + eps_m sum_j A_ij (h_j - h_i) (line 4), then the local step.
 ///
-/// Inputs are the robot's own map (its Alg. 1 tree of its own observations only) and
-/// the neighbours' exchanged maps; the robot keeps one consensus state, a field of
+/// Inputs are the robot's own map (its Alg. 1 tree of its own observations only), the
+/// map it sent for the round as its neighbours hold it (MapSender::receiversCopy) and
+/// the neighbours' maps of the round; the robot keeps one consensus state, a field of
 /// full K-class vectors (LogOddsExpansion: expanded on reading, truncated to K_s on
-/// writing). exchangedMap() is what it sends (every t_m^pub, MapSender), teamMap() what
-/// it plans on and reports.
+/// writing). exchangedMap() is what it sends (MapSender), teamMap() what it plans on
+/// and reports. The step takes h_i from the sent map, not from the robot's state: both
+/// ends of an edge then add opposite amounts (A symmetric), whatever the robot observed
+/// since it sent and however far MapDeltaOptions::min_change let its neighbours' copy
+/// lag.
 ///
 /// `evidence`: the state is the running sum y^i of the consensus corrections, the
 /// exchanged map h_0 + s^i with s^i = y^i + e^i, and the step
 ///   y^i <- y^i + eps_m sum_j A_ij (s^j - s^i)
-/// is line 4 on s with the robot's new evidence entering s by itself (A symmetric: the
-/// sum of the s^i stays the sum of the e^i). The team map is h_0 + |V| s^i, clamped.
-/// Until consensus, evidence a robot gathered recently weighs up to |V| times in its own
-/// team map (and less in its neighbours'); with no new data the gap closes
-/// geometrically.
+/// is line 4 on s with the robot's new evidence entering s by itself (the corrections
+/// of an edge cancel: the sum of the s^i stays the sum of the e^i), after which y^i is
+/// set so that s^i is what a K_s message carries (LogOddsExpansion::truncate and
+/// expand): a remainder below the K_s largest classes that no neighbour sees would keep
+/// such voxels moving for ever. With K_s = K that changes nothing and the sum is exact;
+/// otherwise it holds up to that truncation. The team map is
+/// h_0 + |V| s^i, clamped. Until consensus, evidence a robot gathered recently weighs
+/// up to |V| times in its own team map (and less in its neighbours'); with no new data
+/// the gap closes geometrically (in one round on a full graph with eps_m = 1).
 ///
 /// `gradient`: the state is h^i itself (a voxel enters it with the robot's own value,
 /// Alg. 6's h^(0)), exchanged as is, and after line 4 comes lines 6-11 towards
@@ -90,10 +103,12 @@ class MapConsensus {
   int iterations() const { return iterations_; }
   const LeafField& state() const { return state_; }
 
-  /// One integration (Alg. 6 lines 3-12 for every leaf). `neighbours` are graph
-  /// neighbours of this robot with their exchanged maps; throws std::invalid_argument
-  /// for another robot, a repeated one or maps of other parameters.
-  MapIntegration integrate(const SemanticOcTree& own, const std::vector<NeighbourMap>& neighbours);
+  /// One integration (Alg. 6 lines 3-12 for every leaf). `sent`: this robot's
+  /// exchanged map of the round as the neighbours hold it; `neighbours` are graph
+  /// neighbours of this robot with their exchanged maps of the same round. Throws
+  /// std::invalid_argument for another robot, a repeated one or maps of other parameters.
+  MapIntegration integrate(const SemanticOcTree& own, const SemanticOcTree& sent,
+                           const std::vector<NeighbourMap>& neighbours);
 
   /// The map to send to the neighbours, into `out` (replaced; same parameters).
   void exchangedMap(const SemanticOcTree& own, SemanticOcTree& out) const;

@@ -15,10 +15,12 @@ struct MapSenderOptions {
   /// map.
   MapDeltaOptions delta{0.01f};
   MapEncodeOptions encode;
-  /// Every full_period-th message is the full map, so that a neighbour that joined
-  /// late or lost a message (NeighbourMapBuffer refuses a delta after a gap) recovers:
-  /// 12 x t_m^pub = 1 min by Table 6.1. 1: always full.
-  int full_period = 12;
+  /// Every full_period-th message is the full map; 0: only the first and those after
+  /// restart(). A neighbour that joined late or lost a message (NeighbourMapBuffer
+  /// refuses a delta after a gap) asks for a full map (roam/Consensus restarts the
+  /// sender for it), so periodic full maps are not needed to recover: in the 12 m office
+  /// one every 12 rounds was 630 kB a minute, about half of what a robot sent. 1: always full.
+  int full_period = 0;
 };
 
 /// One message for roam/SemanticOctomap.
@@ -31,7 +33,7 @@ struct MapMessage {
 /// The sending end of one map link (or of a topic all neighbours subscribe): every
 /// t_m^pub, encode() gives the map as a delta of the leaves changed by more than
 /// delta.min_change since the version the receivers last got (the first message, every
-/// full_period-th and the one after restart() are full). It keeps the receivers' copy
+/// full_period-th if set and the one after restart() are full). It keeps the receivers' copy
 /// (MapCodec::encodeDelta) and assumes every message arrives; a receiver that missed
 /// one waits for the next full map.
 class MapSender {
@@ -41,14 +43,19 @@ class MapSender {
 
   /// `map` must have the parameters given at construction (std::invalid_argument).
   MapMessage encode(const SemanticOcTree& map);
-  /// The next message is full (a neighbour joined, a link came back).
-  void restart() { reference_.clear(); }
+  /// The next message is full (a neighbour joined, a link came back). Until then
+  /// receiversCopy() stays what the last message left.
+  void restart() { full_next_ = true; }
   uint64_t version() const { return version_; }
+  /// What the receivers hold after the last message: the robot's side of the
+  /// consensus step (MapConsensus::integrate).
+  const SemanticOcTree& receiversCopy() const { return reference_; }
 
  private:
   MapSenderOptions options_;
   SemanticOcTree reference_;  ///< what the receivers hold
   uint64_t version_ = 0;
+  bool full_next_ = false;
 };
 
 }  // namespace roam

@@ -3,6 +3,8 @@
 #include <tf2_eigen/tf2_eigen.h>
 
 #include <cmath>
+#include <cstdio>
+#include <optional>
 #include <stdexcept>
 
 #include "semantic_octomap/map_codec.h"
@@ -83,6 +85,24 @@ std::vector<LedgerEntry> ledgerFromMsg(const roam::LedgerMessage& msg, int robot
 roam::SemanticOctomap mapToMsg(const MapMessage& map, const SemanticOcTreeOptions& options,
                                const std::string& robot_id) {
   return mapMessage(map.payload, options, robot_id, map.version);
+}
+
+roam::SemanticOctomap mapToMsg(const MapMessage& map, const SemanticOcTreeOptions& options,
+                               const std::string& robot_id, const MapRounds& rounds, int64_t round) {
+  roam::SemanticOctomap msg = mapToMsg(map, options, robot_id);
+  msg.header.stamp = ros::Time(rounds.start(round));
+  return msg;
+}
+
+int64_t mapRoundFromMsg(const roam::SemanticOctomap& msg, const MapRounds& rounds) {
+  const std::optional<int64_t> round = rounds.roundOfStamp(msg.header.stamp.toSec());
+  if (!round) {
+    char text[160];
+    std::snprintf(text, sizeof text, "stamped %.3f s, which starts no round of t_m^pub = %g s (another "
+                  "~map_publish_period?)", msg.header.stamp.toSec(), rounds.period());
+    throw std::runtime_error(text);
+  }
+  return *round;
 }
 
 }  // namespace roam

@@ -1,7 +1,8 @@
 // roam/Consensus: the robot's network edge and its team behaviour (Ch. 6). A thin
 // adapter around roam_consensus: it sends this robot's exchanged map, plan, ledger and
 // pose on roam/{map,plan,ledger,pose}_out, receives its neighbours' (the topology of the
-// team configuration) through a MessageGate, runs map consensus (Alg. 6) every t_m^int,
+// team configuration) through a MessageGate, runs map consensus (Alg. 6) in rounds of
+// t_m^pub on the wall clock (MapRounds: the robots' clocks must be synchronised),
 // and the ledger (Alg. 8) and team planning rounds (Alg. 7), whose own row it sends to
 // roam/PathFollower as planned_path. With ~wait_for_alignment it stays silent, drops
 // what the peers send and starts no round until the robot knows the world frame.
@@ -29,6 +30,7 @@
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_listener.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <memory>
@@ -98,6 +100,7 @@ class ConsensusNodelet : public nodelet::Nodelet {
     gate_ = std::make_unique<MessageGate>(options_.robots, options_.self);
     consensus_ = std::make_unique<MapConsensus>(options_.map, map_options_, graph, options_.self);
     sender_ = std::make_unique<MapSender>(map_options_, options_.sender);
+    rounds_ = std::make_unique<MapRounds>(options_.map_publish_period, options_.map_integrate_delay);
     MapDecodeLimits decode_limits;
     decode_limits.max_body_bytes = options_.max_map_decoded_bytes;
     received_ = std::make_unique<NeighbourMapBuffer>(map_options_, decode_limits);
@@ -141,10 +144,8 @@ class ConsensusNodelet : public nodelet::Nodelet {
                    alignment_sub_.getTopic().c_str());
     }
 
-    map_publish_timer_ = nh.createWallTimer(ros::WallDuration(options_.map_publish_period),
-                                            &ConsensusNodelet::onMapPublish, this);
-    map_integrate_timer_ = nh.createWallTimer(ros::WallDuration(options_.map_integrate_period),
-                                              &ConsensusNodelet::onMapIntegrate, this);
+    startRoundTimer(nh, 0.0, &ConsensusNodelet::onMapPublish, map_publish_timer_);
+    startRoundTimer(nh, options_.map_integrate_delay, &ConsensusNodelet::onMapIntegrate, map_integrate_timer_);
     ledger_timer_ = nh.createWallTimer(ros::WallDuration(options_.plan_publish_period),
                                        &ConsensusNodelet::onLedger, this);
     iteration_timer_ = nh.createWallTimer(ros::WallDuration(options_.plan_iteration_period),
@@ -167,6 +168,27 @@ class ConsensusNodelet : public nodelet::Nodelet {
   }
 
   static double clock() { return ros::WallTime::now().toSec(); }
+
+  /// Calls work(round) at `offset` into every round (MapRounds) from the next one on: a
+  /// one-shot timer armed again for the next round each time, so that the calls stay on
+  /// the rounds of the wall clock however late one of them ran.
+  void startRoundTimer(ros::NodeHandle& nh, double offset, void (ConsensusNodelet::*work)(int64_t),
+                       ros::WallTimer& timer) {
+    const auto untilNext = [this, offset] {
+      const double now = clock();
+      return ros::WallDuration(rounds_->start(rounds_->roundAt(now - offset) + 1) + offset - now);
+    };
+    timer = nh.createWallTimer(
+        untilNext(),
+        [this, offset, work, untilNext, &timer](const ros::WallTimerEvent& e) {
+          (this->*work)(rounds_->roundAt(e.current_expected.toSec() - offset + 1e-3));
+          timer.stop();
+          timer.setPeriod(untilNext());
+          timer.start();
+        },
+        true);
+  }
+
   int teamSize() const { return static_cast<int>(options_.robots.size()); }
 
   /// Peer j's topics, <peer_prefix><j>/roam/*: on one master its namespace, across
@@ -252,7 +274,8 @@ class ConsensusNodelet : public nodelet::Nodelet {
   void onPeerMap(const std::string& topic_robot, const roam::SemanticOctomap& msg) {
     receive("map", topic_robot, msg, options_.max_map_bytes, [&](int j) {
       checkMapMessage(msg, map_options_);
-      received_->receive(j, msg.map_version, msg.data.data(), msg.data.size());
+      const int64_t round = mapRoundFromMsg(msg, *rounds_);
+      received_->receive(j, msg.map_version, round, msg.data.data(), msg.data.size());
     });
   }
 
@@ -264,8 +287,21 @@ class ConsensusNodelet : public nodelet::Nodelet {
   }
 
   void onPeerLedger(const std::string& topic_robot, const roam::LedgerMessage& msg) {
-    receive("ledger", topic_robot, msg, options_.max_message_bytes,
-            [&](int) { ledger_->merge(ledgerFromMsg(msg, teamSize()), clock()); });
+    receive("ledger", topic_robot, msg, options_.max_message_bytes, [&](int) {
+      ledger_->merge(ledgerFromMsg(msg, teamSize()), clock());
+      const auto& from = msg.full_map_from;
+      if (std::find(from.begin(), from.end(), options_.robot_id) != from.end()) onFullMapRequest(topic_robot);
+    });
+  }
+
+  /// A neighbour could not apply our last delta (it lost a message or restarted without
+  /// resubscribing): the next map is full for everyone, as periodic full maps were.
+  void onFullMapRequest(const std::string& robot) {
+    if (clock() < full_map_requests_ignored_until_) return;
+    ++full_map_requests_;
+    if (log_throttle_.shouldLog("full map request " + robot))
+      NODELET_INFO("'%s' asks for a full map (it missed one of our deltas): the next one is full", robot.c_str());
+    sender_->restart();
   }
 
   void onPeerPose(const std::string& topic_robot, const roam::RobotPoseMessage& msg) {
@@ -279,29 +315,43 @@ class ConsensusNodelet : public nodelet::Nodelet {
 
   // --- map consensus (Alg. 6) -----------------------------------------------------------
 
-  /// Every t_m^pub: the exchanged map to the neighbours, as a delta of what they hold.
-  void onMapPublish(const ros::WallTimerEvent&) {
+  /// At the start of every round: the exchanged map to the neighbours, as a delta of
+  /// what they hold, stamped with the round.
+  void onMapPublish(int64_t round) {
     const std::shared_ptr<const SharedSemanticMap> own = own_map_->map();
     if (!own || !aligned_) return;
     own->read([&](const SemanticOcTree& tree) { consensus_->exchangedMap(tree, *exchanged_); });
-    roam::SemanticOctomap msg = mapToMsg(sender_->encode(*exchanged_), map_options_, options_.robot_id);
-    msg.header.stamp = ros::Time::now();
+    const MapMessage encoded = sender_->encode(*exchanged_);
+    roam::SemanticOctomap msg = mapToMsg(encoded, map_options_, options_.robot_id, *rounds_, round);
     msg.header.frame_id = options_.world_frame;
     meter_->sent(wireBytes(msg), "map");
     map_pub_.publish(msg);
+    sent_round_ = round;
+    // Ledgers sent before this full map arrived still ask for one: not again this round.
+    if (!encoded.delta) full_map_requests_ignored_until_ = rounds_->start(round) + rounds_->integrateDelay();
   }
 
-  /// Every t_m^int: the neighbours' maps heard since the last time into the team map.
-  /// The own tree is read under the mapper's read lock (the mapper waits for the
-  /// integration, ~tens of ms on an office), the team map written under its write lock.
-  void onMapIntegrate(const ros::WallTimerEvent&) {
+  /// ~map_integrate_delay into every round: the neighbours' maps of the round into the
+  /// team map, paired with the one this robot sent for it (its neighbours pair theirs
+  /// with that one; a robot that sent none this round takes none). The own tree is read
+  /// under the mapper's read lock (the mapper waits for the integration, ~tens of ms on
+  /// an office), the team map written under its write lock.
+  void onMapIntegrate(int64_t round) {
     const std::shared_ptr<const SharedSemanticMap> own = own_map_->map();
     if (!own) return;
+    NeighbourMapBuffer::RoundMaps maps = received_->takeRound(round);
+    for (const auto& [j, other] : maps.other_round) {
+      ++maps_of_other_rounds_;
+      if (log_throttle_.shouldLog("round " + options_.robots[j]))
+        NODELET_WARN("the map of '%s' for round %lld is left out of round %lld: it came after the round's "
+                     "integration, or its clock is off (maps are paired by round; synchronise the robots' clocks)",
+                     options_.robots[j].c_str(), static_cast<long long>(other), static_cast<long long>(round));
+    }
+    if (sent_round_ != round) maps.maps.clear();
     try {
-      const std::vector<NeighbourMap> fresh = received_->takeFresh();
       const ros::WallTime start = ros::WallTime::now();
       const MapIntegration result = own->read([&](const SemanticOcTree& tree) {
-        MapIntegration r = consensus_->integrate(tree, fresh);
+        MapIntegration r = consensus_->integrate(tree, sender_->receiversCopy(), maps.maps);
         team_map_->write([&](SemanticOcTree& team) { consensus_->teamMap(tree, team); });
         ++team_map_writes_;
         return r;
@@ -359,6 +409,7 @@ class ConsensusNodelet : public nodelet::Nodelet {
       pose_pub_.publish(msg);
     }
     roam::LedgerMessage ledger = ledgerToMsg(ledger_->publish(), options_.robot_id);
+    for (int j : received_->awaitingFullMap()) ledger.full_map_from.push_back(options_.robots[j]);
     ledger.header.stamp = ros::Time::now();
     meter_->sent(wireBytes(ledger), "ledger");
     ledger_pub_.publish(ledger);
@@ -484,8 +535,8 @@ class ConsensusNodelet : public nodelet::Nodelet {
 
   /// A subscriber that (re)connects holds no copy of our map: a robot that joined or
   /// restarted, or one whose link came back after a cut (roam_peer_sync re-registered
-  /// us on its master). The next map is full, so it need not wait up to
-  /// ~map_full_period messages for one (it refuses deltas after a gap).
+  /// us on its master). The next map is full, so it need not ask for one (it refuses
+  /// deltas after a gap).
   void onMapSubscriber(const ros::SingleSubscriberPublisher& peer) {
     NODELET_INFO("%s subscribed to our map: the next one is full", peer.getSubscriberName().c_str());
     sender_->restart();
@@ -528,6 +579,8 @@ class ConsensusNodelet : public nodelet::Nodelet {
     add("aligned", aligned_ ? "true" : "false");
     add("map_integrations", std::to_string(consensus_->iterations()));
     add("map_integrate_ms", std::to_string(integrate_ms_));
+    add("maps_of_other_rounds", std::to_string(maps_of_other_rounds_));
+    add("full_map_requests", std::to_string(full_map_requests_));
     add("bytes_sent", std::to_string(meter_->sentBytes()));
     add("bytes_received", std::to_string(meter_->receivedBytes()));
     add("bytes_sent_per_s", std::to_string(meter_->sentPerSecond(now)));
@@ -560,6 +613,7 @@ class ConsensusNodelet : public nodelet::Nodelet {
   std::unique_ptr<MessageGate> gate_;
   std::unique_ptr<MapConsensus> consensus_;
   std::unique_ptr<MapSender> sender_;
+  std::unique_ptr<MapRounds> rounds_;
   std::unique_ptr<NeighbourMapBuffer> received_;
   std::unique_ptr<SemanticOcTree> exchanged_;
   std::unique_ptr<TeamPlanConsensus> planner_;
@@ -584,6 +638,10 @@ class ConsensusNodelet : public nodelet::Nodelet {
   double plan_sent_ = 0.0;
   double plan_disagreement_ = 0.0;
   double integrate_ms_ = 0.0;  ///< the last integration and team map, under the mapper's read lock
+  std::optional<int64_t> sent_round_;   ///< the last round this robot sent its map for
+  uint64_t maps_of_other_rounds_ = 0;  ///< neighbour maps left out: they missed their round
+  uint64_t full_map_requests_ = 0;     ///< neighbours' requests for a full map honoured
+  double full_map_requests_ignored_until_ = 0.0;  ///< [s, clock()] the round of our last full map is integrated
   std::optional<ros::Time> last_path_stamp_;
   std::unique_ptr<RowProgress> row_progress_;
   bool row_tracked_ = false;  ///< a row is being driven (not looking around)

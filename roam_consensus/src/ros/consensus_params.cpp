@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include <ros/console.h>
+
 #include "semantic_octomap/ros/param_checks.h"
 
 namespace roam {
@@ -74,7 +76,7 @@ void readMapConsensus(const ros::NodeHandle& nh, ConsensusNodeOptions& o) {
   validated(o.map, "map_consensus_step");
   o.sender.delta.min_change =
       static_cast<float>(nonNegativeParam(nh, "map_min_change", o.sender.delta.min_change));
-  o.sender.full_period = intParamAtLeast(nh, "map_full_period", o.sender.full_period, 1);
+  o.sender.full_period = intParamAtLeast(nh, "map_full_period", o.sender.full_period, 0);
 }
 
 void readPlanning(const ros::NodeHandle& nh, ConsensusNodeOptions& o) {
@@ -105,7 +107,15 @@ ConsensusNodeOptions consensusOptionsFromRos(const ros::NodeHandle& nh, const st
   readMapConsensus(nh, o);
   readPlanning(nh, o);
   o.map_publish_period = positiveParam(nh, "map_publish_period", o.map_publish_period);
-  o.map_integrate_period = positiveParam(nh, "map_integrate_period", o.map_integrate_period);
+  o.map_integrate_delay = positiveParam(nh, "map_integrate_delay", 0.5 * o.map_publish_period);
+  try {
+    MapRounds(o.map_publish_period, o.map_integrate_delay);
+  } catch (const std::invalid_argument&) {
+    badParam("map_integrate_delay", "must be shorter than ~map_publish_period");
+  }
+  if (nh.hasParam("map_integrate_period"))
+    ROS_WARN("~map_integrate_period is ignored: maps are integrated once per round of ~map_publish_period, "
+             "~map_integrate_delay after its start");
   o.plan_publish_period = positiveParam(nh, "plan_publish_period", o.plan_publish_period);
   o.plan_iteration_period = positiveParam(nh, "plan_iteration_period", o.plan_iteration_period);
   o.plan_timeout = positiveParam(nh, "plan_timeout", o.plan_timeout);

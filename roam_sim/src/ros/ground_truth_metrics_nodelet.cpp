@@ -244,6 +244,7 @@ class GroundTruthMetricsNodelet : public nodelet::Nodelet {
   void onTimer(const ros::WallTimerEvent&) {
     bool expected = false;
     if (!evaluating_.compare_exchange_strong(expected, true)) return;  // the previous round still runs
+    bool evaluated = false;
     for (Robot& robot : robots_) {
       roam::SemanticOctomapConstPtr msg;
       {
@@ -251,8 +252,14 @@ class GroundTruthMetricsNodelet : public nodelet::Nodelet {
         msg.swap(robot.newest);
       }
       // A latched map sent again (to a new subscriber) is no new map.
-      if (msg && msg->map_version != robot.last_version) evaluate(robot, *msg);
+      if (msg && msg->map_version != robot.last_version) {
+        evaluate(robot, *msg);
+        evaluated = true;
+      }
     }
+    // The decoded tree was the process's peak (several MB in an RSS of 25-35 MiB):
+    // its pages go back now, not up to ~trim_heap_period later.
+    if (evaluated && heap_trimmer_) HeapTrimmer::trimNow();
     evaluating_ = false;
   }
 

@@ -1,5 +1,7 @@
 #include "semantic_octomap/ros/cloud_conversion.h"
 
+#include "semantic_octomap/class_palette.h"
+
 #include <cstring>
 #include <stdexcept>
 #include <string>
@@ -106,7 +108,11 @@ sensor_msgs::PointCloud2 toPointCloud2(const LabelledCloud& cloud, const std_msg
   return msg;
 }
 
-LabelledCloud fromPointCloud2(const sensor_msgs::PointCloud2& msg) {
+namespace {
+
+/// The number of points after checking that the layout's sizes agree; throws
+/// std::invalid_argument otherwise.
+uint64_t checkedPointCount(const sensor_msgs::PointCloud2& msg) {
   if (msg.is_bigendian) throw std::invalid_argument("big-endian clouds are not supported");
   const uint64_t points = static_cast<uint64_t>(msg.width) * msg.height;
   if (msg.point_step == 0 && points > 0) throw std::invalid_argument("point_step is 0");
@@ -115,6 +121,36 @@ LabelledCloud fromPointCloud2(const sensor_msgs::PointCloud2& msg) {
   if (static_cast<uint64_t>(msg.row_step) * msg.height != msg.data.size())
     throw std::invalid_argument("data holds " + std::to_string(msg.data.size()) + " bytes, row_step x height is " +
                                 std::to_string(static_cast<uint64_t>(msg.row_step) * msg.height));
+  return points;
+}
+
+/// Calls visit(first byte of the point) for every point of a checked cloud with points.
+template <typename Visit>
+void forEachPoint(const sensor_msgs::PointCloud2& msg, Visit visit) {
+  for (uint32_t row = 0; row < msg.height; ++row)
+    for (uint32_t col = 0; col < msg.width; ++col)
+      visit(&msg.data[static_cast<size_t>(row) * msg.row_step + static_cast<size_t>(col) * msg.point_step]);
+}
+
+}  // namespace
+
+std::vector<octomap::point3d> surfacePointsFromPointCloud2(const sensor_msgs::PointCloud2& msg) {
+  const uint64_t count = checkedPointCount(msg);
+  const FieldReader x = reader(msg, "x", true), y = reader(msg, "y", true), z = reader(msg, "z", true);
+  const bool labelled = findField(msg, "label") != nullptr;
+  const FieldReader label = labelled ? reader(msg, "label", false) : FieldReader{0, 0};
+  std::vector<octomap::point3d> points;
+  if (count == 0) return points;  // see fromPointCloud2
+  points.reserve(count);
+  forEachPoint(msg, [&](const uint8_t* p) {
+    if (labelled && label.integer(p) == kFreeClassId) return;
+    points.emplace_back(static_cast<float>(x.real(p)), static_cast<float>(y.real(p)), static_cast<float>(z.real(p)));
+  });
+  return points;
+}
+
+LabelledCloud fromPointCloud2(const sensor_msgs::PointCloud2& msg) {
+  const uint64_t points = checkedPointCount(msg);
   const FieldReader x = reader(msg, "x", true), y = reader(msg, "y", true), z = reader(msg, "z", true);
   const FieldReader label = reader(msg, "label", false);
   const bool has_rgb = findField(msg, "rgb") != nullptr;
@@ -135,19 +171,17 @@ LabelledCloud fromPointCloud2(const sensor_msgs::PointCloud2& msg) {
   cloud.points.reserve(points);
   cloud.labels.reserve(points);
   if (has_rgb) cloud.colours.reserve(points);
-  for (uint32_t row = 0; row < msg.height; ++row)
-    for (uint32_t col = 0; col < msg.width; ++col) {
-      const uint8_t* p = &msg.data[static_cast<size_t>(row) * msg.row_step + static_cast<size_t>(col) * msg.point_step];
-      cloud.points.emplace_back(static_cast<float>(x.real(p)), static_cast<float>(y.real(p)),
-                                static_cast<float>(z.real(p)));
-      const int64_t l = label.integer(p);
-      cloud.labels.push_back(static_cast<uint16_t>(l < 0 || l > 65535 ? 65535 : l));
-      if (has_rgb) {
-        const uint32_t packed = static_cast<uint32_t>(rgb.integer(p));
-        cloud.colours.push_back(
-            {static_cast<uint8_t>(packed >> 16), static_cast<uint8_t>(packed >> 8), static_cast<uint8_t>(packed)});
-      }
+  forEachPoint(msg, [&](const uint8_t* p) {
+    cloud.points.emplace_back(static_cast<float>(x.real(p)), static_cast<float>(y.real(p)),
+                              static_cast<float>(z.real(p)));
+    const int64_t l = label.integer(p);
+    cloud.labels.push_back(static_cast<uint16_t>(l < 0 || l > 65535 ? 65535 : l));
+    if (has_rgb) {
+      const uint32_t packed = static_cast<uint32_t>(rgb.integer(p));
+      cloud.colours.push_back(
+          {static_cast<uint8_t>(packed >> 16), static_cast<uint8_t>(packed >> 8), static_cast<uint8_t>(packed)});
     }
+  });
   return cloud;
 }
 

@@ -1,8 +1,9 @@
 // roam/PathFollower: drives a differential-drive base along planned_path with pure
-// pursuit (cmd_vel), checks the path against every new projected_map, re-plans around
-// newly mapped obstacles with A*, stops when nothing is reachable or the pose is lost,
+// pursuit (cmd_vel), checks the path against every new projected_map and what the
+// depth sensor saw in the base's height band lately (obstacle_cloud), re-plans around
+// newly seen obstacles with A*, stops when nothing is reachable or the pose is lost,
 // and reports progress on follower_status. A thin adapter around roam_ssmi_planner's
-// PurePursuit, GridPathPlanner and RobotTrail.
+// PurePursuit, GridPathPlanner, RobotTrail and RecentObstacles.
 #include <geometry_msgs/Twist.h>
 #include <nav_msgs/OccupancyGrid.h>
 #include <nav_msgs/Path.h>
@@ -10,6 +11,7 @@
 #include <pluginlib/class_list_macros.hpp>
 #include <roam/FollowerStatus.h>
 #include <ros/ros.h>
+#include <sensor_msgs/PointCloud2.h>
 #include <tf2_eigen/tf2_eigen.h>
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_listener.h>
@@ -20,6 +22,7 @@
 #include <optional>
 #include <string>
 
+#include "semantic_octomap/ros/cloud_conversion.h"
 #include "semantic_octomap/ros/input_diagnostics.h"
 #include "semantic_octomap/ros/param_checks.h"
 #include "semantic_octomap/ros/reason_throttle.h"
@@ -27,6 +30,7 @@
 #include "ssmi_planner/motion_check.h"
 #include "ssmi_planner/planar_pose.h"
 #include "ssmi_planner/pure_pursuit.h"
+#include "ssmi_planner/recent_obstacles.h"
 #include "ssmi_planner/robot_trail.h"
 #include "ssmi_planner/ros/planner_conversions.h"
 #include "ssmi_planner/ros/planner_params.h"
@@ -62,10 +66,14 @@ class PathFollowerNodelet : public nodelet::Nodelet {
     status_pub_ = nh.advertise<roam::FollowerStatus>("follower_status", 5);
     path_sub_ = nh.subscribe("planned_path", 1, &PathFollowerNodelet::onPath, this);
     grid_sub_ = nh.subscribe("projected_map", 1, &PathFollowerNodelet::onGrid, this);
+    cloud_sub_ = nh.subscribe("obstacle_cloud", 2, &PathFollowerNodelet::onCloud, this);
     timer_ = nh.createWallTimer(ros::WallDuration(1.0 / rate_), &PathFollowerNodelet::onControl, this);
-    NODELET_INFO("path follower in '%s': lookahead %.2f m, up to %.2f m/s and %.2f rad/s, robot radius %.2f m",
+    const RecentObstaclesOptions& o = recent_obstacles_.options();
+    NODELET_INFO("path follower in '%s': lookahead %.2f m, up to %.2f m/s and %.2f rad/s, robot radius %.2f m; "
+                 "obstacles from '%s' %.2f..%.2f m above the base within %.1f m, kept %.0f s",
                  world_frame_.c_str(), pursuit_options_.lookahead, pursuit_options_.max_linear_speed,
-                 pursuit_options_.max_angular_speed, grid_options_.robot_radius);
+                 pursuit_options_.max_angular_speed, grid_options_.robot_radius, cloud_sub_.getTopic().c_str(), o.min_z,
+                 o.max_z, o.max_range, o.lifetime);
   }
 
   void readParams(ros::NodeHandle& pnh) {
@@ -84,6 +92,7 @@ class PathFollowerNodelet : public nodelet::Nodelet {
     stall_timeout_ = positiveParam(pnh, "stall_timeout", stall_timeout_);
     pursuit_options_ = purePursuitOptionsFromRos(pnh);
     pursuit_ = PurePursuit(pursuit_options_);
+    recent_obstacles_ = RecentObstacles(recentObstaclesOptionsFromRos(pnh));
   }
 
   // --- inputs ------------------------------------------------------------------------
@@ -125,6 +134,40 @@ class PathFollowerNodelet : public nodelet::Nodelet {
       return;
     }
     diagnostics_->accepted("projected_map");
+    recent_obstacles_.expire(ros::Time::now().toSec());
+    updateCheckedGrid();
+    if (state_ == roam::FollowerStatus::FOLLOWING && !pursuit_.turningOnTheSpot() && pose_) avoidNewObstacles(*pose_);
+  }
+
+  /// The sensor's end points in the base's height band, for the motion checks: thin
+  /// things the map's voxels lose (RecentObstacles). Transformed at the cloud's stamp; a
+  /// cloud without that transform is dropped (the next one comes a frame later).
+  void onCloud(const sensor_msgs::PointCloud2ConstPtr& msg) {
+    std::vector<octomap::point3d> surface;
+    try {
+      surface = surfacePointsFromPointCloud2(*msg);
+    } catch (const std::invalid_argument& e) {
+      if (diagnostics_->dropped("obstacle_cloud", "malformed")) NODELET_ERROR("obstacle_cloud dropped: %s", e.what());
+      return;
+    }
+    Eigen::Isometry3d world_T_sensor, world_T_base;
+    try {
+      world_T_sensor = tf2::transformToEigen(tf_buffer_.lookupTransform(world_frame_, msg->header.frame_id,
+                                                                         msg->header.stamp));
+      world_T_base = tf2::transformToEigen(tf_buffer_.lookupTransform(world_frame_, base_frame_, msg->header.stamp));
+    } catch (const tf2::TransformException& e) {
+      if (diagnostics_->dropped("obstacle_cloud", "no transform at its stamp"))
+        NODELET_WARN("obstacle_cloud dropped: %s", e.what());
+      return;
+    }
+    diagnostics_->accepted("obstacle_cloud");
+    std::vector<Eigen::Vector3d> points;
+    points.reserve(surface.size());
+    for (const octomap::point3d& p : surface) points.push_back(world_T_sensor * Eigen::Vector3d(p.x(), p.y(), p.z()));
+    if (!recent_obstacles_.insert(points, world_T_sensor.translation(), world_T_base.translation().z(),
+                                  msg->header.stamp.toSec()) ||
+        grid_.cells.empty())
+      return;
     updateCheckedGrid();
     if (state_ == roam::FollowerStatus::FOLLOWING && !pursuit_.turningOnTheSpot() && pose_) avoidNewObstacles(*pose_);
   }
@@ -221,7 +264,9 @@ class PathFollowerNodelet : public nodelet::Nodelet {
   }
 
   void updateCheckedGrid() {
-    checked_grid_ = std::make_unique<OccupancyGrid2D>(RobotTrail::withObstacles(trail_.applyTo(grid_), contacts_));
+    std::vector<Eigen::Vector2d> obstacles = recent_obstacles_.obstacles();
+    obstacles.insert(obstacles.end(), contacts_.begin(), contacts_.end());
+    checked_grid_ = std::make_unique<OccupancyGrid2D>(RobotTrail::withObstacles(trail_.applyTo(grid_), obstacles));
   }
 
   /// Checks the path ahead against the newest grid (and the contacts); re-plans to the
@@ -312,7 +357,8 @@ class PathFollowerNodelet : public nodelet::Nodelet {
   PurePursuit pursuit_;
   RobotTrail trail_{0.5};
   OccupancyGrid2D grid_;
-  std::unique_ptr<OccupancyGrid2D> checked_grid_;  ///< grid_ with the trail: what commands are checked on
+  std::unique_ptr<OccupancyGrid2D> checked_grid_;  ///< grid_ with the trail and obstacles: what commands are checked on
+  RecentObstacles recent_obstacles_;
   uint8_t state_ = roam::FollowerStatus::IDLE;
   ros::Time path_stamp_;
   uint32_t replans_ = 0;
@@ -329,7 +375,7 @@ class PathFollowerNodelet : public nodelet::Nodelet {
   tf2_ros::Buffer tf_buffer_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
   ros::Publisher cmd_pub_, status_pub_;
-  ros::Subscriber path_sub_, grid_sub_;
+  ros::Subscriber path_sub_, grid_sub_, cloud_sub_;
   ros::WallTimer timer_;
 };
 

@@ -77,6 +77,22 @@ SensorPattern sensorPatternFromRos(const ros::NodeHandle& nh) {
   badParam("sensor_type", "'pinhole' or 'lidar', got '" + type + "'");
 }
 
+namespace {
+
+/// options.validate(), whose std::invalid_argument names the bad option first, as
+/// badParam of the parameter `prefix` + that name.
+template <class Options>
+void validateAsParams(const Options& options, const std::string& prefix) {
+  try {
+    options.validate();
+  } catch (const std::invalid_argument& e) {
+    const std::string what = e.what();
+    badParam(prefix + what.substr(0, what.find(' ')), what);
+  }
+}
+
+}  // namespace
+
 PurePursuitOptions purePursuitOptionsFromRos(const ros::NodeHandle& nh) {
   PurePursuitOptions o;
   nh.param("lookahead", o.lookahead, o.lookahead);
@@ -88,11 +104,18 @@ PurePursuitOptions purePursuitOptionsFromRos(const ros::NodeHandle& nh) {
   nh.param("min_linear_speed", o.min_linear_speed, o.min_linear_speed);
   nh.param("goal_tolerance", o.goal_tolerance, o.goal_tolerance);
   nh.param("yaw_tolerance", o.yaw_tolerance, o.yaw_tolerance);
-  try {
-    o.validate();
-  } catch (const std::invalid_argument& e) {
-    badParam(std::string(e.what()).substr(0, std::string(e.what()).find(' ')), e.what());
-  }
+  validateAsParams(o, "");
+  return o;
+}
+
+RecentObstaclesOptions recentObstaclesOptionsFromRos(const ros::NodeHandle& nh) {
+  RecentObstaclesOptions o;
+  nh.param("obstacle_min_z", o.min_z, o.min_z);
+  nh.param("obstacle_max_z", o.max_z, o.max_z);
+  nh.param("obstacle_max_range", o.max_range, o.max_range);
+  nh.param("obstacle_lifetime", o.lifetime, o.lifetime);
+  nh.param("obstacle_min_scans", o.min_scans, o.min_scans);
+  validateAsParams(o, "obstacle_");
   return o;
 }
 

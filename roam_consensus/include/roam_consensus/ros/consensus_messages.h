@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "roam_consensus/ledger.h"
+#include "roam_consensus/map_rounds.h"
 #include "roam_consensus/map_sender.h"
 #include "roam_consensus/team_plan.h"
 #include "semantic_octomap/ros/map_message.h"
@@ -40,6 +41,12 @@ std::vector<LedgerEntry> ledgerFromMsg(const roam::LedgerMessage& msg, int robot
 /// A MapSender message of a `tree`-shaped map as roam/SemanticOctomap.
 roam::SemanticOctomap mapToMsg(const MapMessage& map, const SemanticOcTreeOptions& options,
                                const std::string& robot_id);
+/// A map for the neighbours, sent for `round`: stamped with the round's start.
+roam::SemanticOctomap mapToMsg(const MapMessage& map, const SemanticOcTreeOptions& options,
+                               const std::string& robot_id, const MapRounds& rounds, int64_t round);
+/// The round a neighbour's map was sent for; throws std::runtime_error when its stamp
+/// starts no round of ours (another t_m^pub, or a sender that does not send in rounds).
+int64_t mapRoundFromMsg(const roam::SemanticOctomap& msg, const MapRounds& rounds);
 
 }  // namespace roam
 

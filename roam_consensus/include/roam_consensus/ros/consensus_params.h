@@ -10,6 +10,7 @@
 #include "roam_consensus/communication_graph.h"
 #include "roam_consensus/ledger.h"
 #include "roam_consensus/map_consensus.h"
+#include "roam_consensus/map_rounds.h"
 #include "roam_consensus/map_sender.h"
 #include "roam_consensus/planning_mode.h"
 #include "roam_consensus/row_progress.h"
@@ -30,8 +31,8 @@ struct ConsensusNodeOptions {
   TeamPlanOptions plan;  ///< with the mode applied
   LedgerOptions ledger;
   int horizon = 5;                     ///< T
-  double map_publish_period = 5.0;     ///< [s] t_m^pub
-  double map_integrate_period = 5.0;   ///< [s] t_m^int
+  double map_publish_period = 5.0;     ///< [s] t_m^pub = t_m^int: one round (MapRounds)
+  double map_integrate_delay = 2.5;    ///< [s] after a round's start its maps are integrated (default t_m^pub / 2)
   double plan_publish_period = 1.0;    ///< [s] t_p^pub: ledger and pose
   double plan_iteration_period = 0.2;  ///< [s] between Alg. 7 iterations (each one's plan is broadcast)
   double plan_timeout = 30.0;          ///< [s] a plan still executing after this counts as finished
@@ -62,7 +63,7 @@ struct ConsensusNodeOptions {
 /// ~map_consensus_step, ~map_gradient_step, ~map_min_change, ~map_full_period,
 /// ~plan_consensus_step, ~plan_gradient_step, ~overlap_weight, ~overlap_distance,
 /// ~gamma, ~plan_iterations, ~plan_max_step, ~horizon, ~ready_fraction,
-/// ~silence_timeout, ~map_publish_period, ~map_integrate_period, ~plan_publish_period,
+/// ~silence_timeout, ~map_publish_period, ~map_integrate_delay, ~plan_publish_period,
 /// ~plan_iteration_period, ~plan_timeout, ~frontier_separation, ~row_view_range, ~row_done_fraction, ~max_map_bytes, ~max_map_decoded_bytes, ~max_message_bytes,
 /// ~peer_prefix, ~world_frame, ~base_frame, ~camera_frame, ~wait_for_alignment,
 /// ~alignment_topic. Throws

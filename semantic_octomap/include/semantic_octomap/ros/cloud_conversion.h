@@ -3,6 +3,8 @@
 
 #include <sensor_msgs/PointCloud2.h>
 
+#include <vector>
+
 #include "semantic_octomap/labelled_cloud.h"
 
 namespace roam {
@@ -16,6 +18,13 @@ sensor_msgs::PointCloud2 toPointCloud2(const LabelledCloud& cloud, const std_msg
 /// Throws std::invalid_argument naming what is wrong: a missing or mistyped field,
 /// a big-endian cloud, or sizes (point_step, row_step, data) that do not agree.
 LabelledCloud fromPointCloud2(const sensor_msgs::PointCloud2& msg);
+
+/// The points (x, y, z as above) that are surfaces, of any cloud: all of an unlabelled
+/// one (a depth camera's), those of a labelled one whose label is not kFreeClassId (0: a
+/// free ray's end, roam/SemanticCloud's pixels without a return). Throws
+/// std::invalid_argument like fromPointCloud2 (a label field, when present, must be an
+/// integer).
+std::vector<octomap::point3d> surfacePointsFromPointCloud2(const sensor_msgs::PointCloud2& msg);
 
 }  // namespace roam
 

@@ -5,6 +5,7 @@
 
 #include "ssmi_planner/exploration_supervisor.h"
 #include "ssmi_planner/pure_pursuit.h"
+#include "ssmi_planner/recent_obstacles.h"
 #include "ssmi_planner/sensor_pattern.h"
 #include "ssmi_planner/viewpoint_optimizer.h"
 #include "ssmi_planner/viewpoint_path.h"
@@ -32,6 +33,10 @@ SensorPattern sensorPatternFromRos(const ros::NodeHandle& private_nh);
 /// ~lookahead, ~max_linear_speed, ~max_angular_speed, ~rotate_in_place_angle,
 /// ~angular_gain, ~slow_down_distance, ~min_linear_speed, ~goal_tolerance, ~yaw_tolerance.
 PurePursuitOptions purePursuitOptionsFromRos(const ros::NodeHandle& private_nh);
+
+/// The follower's obstacle layer: ~obstacle_min_z, ~obstacle_max_z, ~obstacle_max_range,
+/// ~obstacle_lifetime, ~obstacle_min_scans (RecentObstaclesOptions without the prefix).
+RecentObstaclesOptions recentObstaclesOptionsFromRos(const ros::NodeHandle& private_nh);
 
 /// Alg. 4: ~mode ("exp2d" | "exp3d"), ~information_objective ("ssmi" | "fsmi"),
 /// ~num_orientations, Exp-2D's fan ~planar_rays, ~planar_fov, ~planar_range; for Exp-3D
