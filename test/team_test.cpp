@@ -6,9 +6,10 @@
 // clamped team maps) must be lower over the last ~phi_window seconds of ~budget than
 // while the team explored (from when the team maps' mean coverage reached
 // ~explore_coverage_from until it reached ~explore_coverage_to), as the median of the
-// values of the integrations in each window. The coverage is compared before
-// the end because in the small office every robot that gets through the doors ends
-// near the same ~0.97 of observable ground: how fast it gets there is what a team changes.
+// values of the integrations in each window. The coverage is compared while the team
+// explores because in the small office every robot that gets through the doors ends
+// near the same ~0.97 of observable ground (a fast solo by ~60 s), and over a window
+// of a minute: how fast it gets there is what a team changes.
 #include <diagnostic_msgs/DiagnosticArray.h>
 #include <gtest/gtest.h>
 #include <roam/GetSemanticOctomap.h>
@@ -134,7 +135,7 @@ class Team : public ::testing::Test {
 };
 
 TEST_F(Team, CoversMoreThanOneRobotAndAgreesMoreAtTheEnd) {
-  double budget = 180.0, coverage_time = 60.0;
+  double budget = 180.0, coverage_time = 50.0;
   ros::NodeHandle("~").getParam("budget", budget);
   ros::NodeHandle("~").getParam("coverage_time", coverage_time);
   ASSERT_TRUE(ros::service::waitForService("/solo/semantic_mapping/get_map", ros::Duration(120.0)));
@@ -163,7 +164,7 @@ TEST_F(Team, CoversMoreThanOneRobotAndAgreesMoreAtTheEnd) {
   auto elapsed = [&] { return (ros::WallTime::now() - start).toSec(); };
   // Coverage as the mean of the samples within coverage_window / 2 of coverage_time: a
   // team map is published at each integration, so a single sample lags by up to a round.
-  double coverage_window = 30.0;
+  double coverage_window = 60.0;
   ros::NodeHandle("~").getParam("coverage_window", coverage_window);
   std::map<std::string, double> coverage_sum;
   int coverage_samples = 0;
@@ -188,8 +189,9 @@ TEST_F(Team, CoversMoreThanOneRobotAndAgreesMoreAtTheEnd) {
   const ros::WallTime end_from = start + ros::WallDuration(budget - window), end_to = ros::WallTime::now();
   for (const std::string& id : kTeam) {
     const double team = coverage_sum[id] / coverage_samples;
-    std::printf("%s: coverage %.3f against solo's %.3f around %.0f s\n", id.c_str(), team, solo, coverage_time);
-    EXPECT_GT(team, solo) << id << "'s team map against the lone robot's map around " << coverage_time << " s";
+    const double from = coverage_time - coverage_window / 2, to = coverage_time + coverage_window / 2;
+    std::printf("%s: coverage %.3f against solo's %.3f from %.0f to %.0f s\n", id.c_str(), team, solo, from, to);
+    EXPECT_GT(team, solo) << id << "'s team map against the lone robot's map from " << from << " to " << to << " s";
     TeamRobot& r = robots_[id];
     std::lock_guard<std::mutex> lock(r.mutex);
     const double exploring = medianPhi(r.phi_per_integration, *exploring_from, *exploring_to),
