@@ -90,6 +90,13 @@ std::vector<Point> wallPoints() {
   return points;
 }
 
+/// The wall's cloud with x declared as an integer field (a layout the readers refuse).
+sensor_msgs::PointCloud2 wallCloudWithIntegerX(const ros::Time& stamp) {
+  sensor_msgs::PointCloud2 msg = makeCloud(wallPoints(), kWall, "robot1/camera", stamp);
+  msg.fields[0].datatype = sensor_msgs::PointField::UINT32;
+  return msg;
+}
+
 std::vector<Point> filled(float value) { return std::vector<Point>(wallPoints().size(), {value, value, value}); }
 
 /// A path in `frame` through `poses` (x, y), heading along it.
@@ -368,13 +375,7 @@ TEST(BadInput, MappingCountsDropsKeepsTheMapAndMapsOn) {
        },
        map},
       {"a cloud whose x is an integer", kMappingNode, {"dropped semantic_cloud: field 'x' has datatype"},
-       [] {
-         harness->publishCloudWithTf([](const ros::Time& stamp) {
-           sensor_msgs::PointCloud2 msg = makeCloud(wallPoints(), kWall, "robot1/camera", stamp);
-           msg.fields[0].datatype = sensor_msgs::PointField::UINT32;
-           return msg;
-         });
-       },
+       [] { harness->publishCloudWithTf(wallCloudWithIntegerX); },
        map},
       {"a cloud with fewer bytes than its size says", kMappingNode, {"dropped semantic_cloud: data holds"},
        [] {
@@ -521,13 +522,7 @@ TEST(BadInput, FollowerCountsBadPathsAndGridsAndFollowsOn) {
        [nowhere_grid] { harness->grid_pub_.publish(nowhere_grid); }, follows},
       // obstacle_cloud is the mapper's semantic_cloud (explore.launch).
       {"an obstacle cloud whose x is an integer", kFollowerNode, {"dropped obstacle_cloud: malformed"},
-       [] {
-         harness->publishCloudWithTf([](const ros::Time& stamp) {
-           sensor_msgs::PointCloud2 msg = makeCloud(wallPoints(), kWall, "robot1/camera", stamp);
-           msg.fields[0].datatype = sensor_msgs::PointField::UINT32;
-           return msg;
-         });
-       },
+       [] { harness->publishCloudWithTf(wallCloudWithIntegerX); },
        follows},
       {"an obstacle cloud in an unknown frame", kFollowerNode, {"dropped obstacle_cloud: no transform at its stamp"},
        [] {
