@@ -16,6 +16,8 @@ semantic_mapping:               # roam/SemanticMapping: labelled clouds + tf2 ->
   num_stored_classes: 3         # K_s, most likely classes stored per voxel (besides "others")
   insertion_mode: fast          # "fast" (end points grouped per voxel) or "exact" (per point)
   max_range: 10.0               # [m] rays are cut here (the end point is then not a hit)
+  keyframe_min_translation: 0.0 # [m] integrate only clouds this far from the last integrated one's sensor pose,
+  keyframe_min_rotation: 0.0    # [rad] or turned this far (KeyframeGate); both 0: every cloud
   sensor_model:                 # inverse sensor model (roam::SemanticSensorModel, eq. 3.7)
     prob_hit: 0.7               # occupancy of the cell at a ray's end point
     prob_miss: 0.4              # occupancy of a cell a ray passes through

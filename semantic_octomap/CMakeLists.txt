@@ -27,10 +27,11 @@ add_library(roam_semantic_octomap
   src/class_palette_file.cpp
   src/top_down_class_image.cpp
   src/input_counters.cpp
+  src/keyframe_gate.cpp
 )
 target_include_directories(roam_semantic_octomap PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}/include ${OCTOMAP_INCLUDE_DIRS})
-target_link_libraries(roam_semantic_octomap PUBLIC ${OCTOMAP_LIBRARIES} PRIVATE PkgConfig::ZSTD BZip2::BZip2 ${YAML_CPP_LIBRARIES})
+target_link_libraries(roam_semantic_octomap PUBLIC ${OCTOMAP_LIBRARIES} Eigen3::Eigen PRIVATE PkgConfig::ZSTD BZip2::BZip2 ${YAML_CPP_LIBRARIES})
 
 # Analytic labelled-box scenes rendered by a pinhole camera (ROS-free), shared by the
 # benchmark, the bag generator and the mapping rostest (#include "tools/synthetic_scene.h").
@@ -63,9 +64,10 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_map_file test/test_map_file.cpp)
   catkin_add_gtest(test_top_down_class_image test/test_top_down_class_image.cpp)
   catkin_add_gtest(test_input_counters test/test_input_counters.cpp)
+  catkin_add_gtest(test_keyframe_gate test/test_keyframe_gate.cpp)
   foreach(t test_semantic_log_odds test_semantic_octree test_labelled_cloud_integrator test_map_codec
             test_real_scan_vs_octree test_depth_projection test_map_views test_shared_semantic_map test_map_file
-            test_top_down_class_image test_input_counters)
+            test_top_down_class_image test_input_counters test_keyframe_gate)
     target_link_libraries(${t} roam_semantic_octomap GTest::gtest_main)
     target_compile_definitions(${t} PRIVATE ROAM_SHARED_DIR="${ROAM_SHARED_DIR}"
                                             ROAM_CONFIG_DIR="${ROAM_REPOSITORY_DIR}/config")

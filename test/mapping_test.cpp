@@ -10,6 +10,7 @@
 //  - bad inputs (clouds without fields, NaN only, unknown frame, wrong image encoding
 //    or size) are dropped with an error on /rosout, and the nodelet carries on.
 // Every wait has a timeout, so a broken nodelet fails the test instead of hanging it.
+#include <geometry_msgs/TransformStamped.h>
 #include <gtest/gtest.h>
 #include <nav_msgs/OccupancyGrid.h>
 #include <roam/GetSemanticOctomap.h>
@@ -784,6 +785,67 @@ TEST(Mapping, CloudWithSomeNaNPointsIsInsertedWithoutThem) {
   roam::SemanticOctomap after;
   ASSERT_TRUE(harness->getMap(after));
   EXPECT_GT(after.map_version, before.map_version);
+}
+
+/// A transform world -> `child` at `stamp`: the camera `x` m along the world's x axis.
+tf2_msgs::TFMessage cameraAt(const std::string& child, double x, const ros::Time& stamp) {
+  geometry_msgs::TransformStamped t;
+  t.header.frame_id = "world";
+  t.header.stamp = stamp;
+  t.child_frame_id = child;
+  t.transform.translation.x = x;
+  t.transform.translation.z = 0.5;
+  t.transform.rotation.w = 1.0;
+  tf2_msgs::TFMessage tf;
+  tf.transforms.push_back(t);
+  return tf;
+}
+
+TEST(Mapping, KeyframesOnlyLeavesOutCloudsFromTheSamePose) {
+  ASSERT_TRUE(harness->ensurePlayed());
+  const std::string ns = "/keyframes", mapper = ns + "/semantic_mapping", frame = "keyframes/camera";
+  ASSERT_TRUE(loadMapper(mapper, {{"keyframe_min_translation", 0.1}, {"keyframe_min_rotation", 0.1}}));
+  ros::Publisher cloud_pub = harness->nh_.advertise<sensor_msgs::PointCloud2>(ns + "/semantic_cloud", 10);
+  std::mutex mutex;
+  roam::MapStats::ConstPtr stats;
+  ros::Subscriber stats_sub = harness->nh_.subscribe<roam::MapStats>(
+      ns + "/map_stats", 10, [&](const roam::MapStats::ConstPtr& m) {
+        std::lock_guard<std::mutex> lock(mutex);
+        stats = m;
+      });
+  auto latest = [&] {
+    std::lock_guard<std::mutex> lock(mutex);
+    return stats;
+  };
+  ASSERT_TRUE(waitFor([&] { return cloud_pub.getNumSubscribers() > 0 && stats_sub.getNumPublishers() > 0; },
+                      kConnectTimeout));
+  std::vector<point3d> points;
+  std::vector<uint16_t> labels;
+  surfacePoints(points, labels);
+  auto publishFrom = [&](double x) {
+    const ros::Time stamp = ros::Time::now();
+    harness->tf_pub_.publish(cameraAt(frame, x, stamp));
+    ros::WallDuration(0.05).sleep();
+    cloud_pub.publish(makeCloud({"x", "y", "z", "rgb", "label"}, points, labels, frame, stamp));
+    ros::WallDuration(0.1).sleep();
+  };
+  // A sensor standing still: the first cloud is a keyframe, the four after it repeat it
+  // (map_stats comes when the map changes: with the sixth, 0.2 m on, a keyframe again).
+  for (int i = 0; i < 5; ++i) publishFrom(2.0 + 0.01 * i);
+  publishFrom(2.2);
+  ASSERT_TRUE(waitFor(
+      [&] {
+        const roam::MapStats::ConstPtr s = latest();
+        return s && s->clouds_inserted >= 2;
+      },
+      10.0))
+      << "the mapper did not insert the first and the last cloud";
+  const roam::MapStats::ConstPtr s = latest();
+  EXPECT_EQ(s->clouds_inserted, 2u);
+  EXPECT_EQ(s->clouds_not_keyframes, 4u);
+  EXPECT_EQ(s->clouds_dropped, 0u);
+  EXPECT_EQ(s->map_version, 2u) << "a cloud that is not a keyframe changed the map";
+  ASSERT_TRUE(unloadMapper(mapper));
 }
 
 struct BadInput {

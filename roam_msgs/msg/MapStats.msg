@@ -17,6 +17,9 @@ float64 normalised_entropy
 # Clouds integrated into the map, and clouds dropped (bad fields, no transform, ...).
 uint64 clouds_inserted
 uint64 clouds_dropped
+# Good clouds left out because their sensor pose was too close to the last integrated
+# one (~keyframe_min_translation, ~keyframe_min_rotation).
+uint64 clouds_not_keyframes
 # Points skipped inside inserted clouds (NaN, out of bounds, class not in the palette).
 uint64 points_skipped
 # Time to integrate the last cloud, and the mean over all clouds [ms].

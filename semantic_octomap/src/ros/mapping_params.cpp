@@ -127,6 +127,9 @@ MappingParams MappingParams::fromRos(const ros::NodeHandle& nh) {
     badParam("insertion_mode", e.what());
   }
   nh.param("max_range", p.insertion.max_range, p.insertion.max_range);
+  p.keyframes.min_translation = nonNegativeParam(nh, "keyframe_min_translation", p.keyframes.min_translation);
+  p.keyframes.min_rotation = nonNegativeParam(nh, "keyframe_min_rotation", p.keyframes.min_rotation);
+  validateAsParams(p.keyframes, "keyframe_");
 
   std::string colour;
   nh.param("marker_colour", colour, std::string("class"));

@@ -27,6 +27,7 @@
 #include <mutex>
 
 #include "semantic_octomap/map_codec.h"
+#include "semantic_octomap/keyframe_gate.h"
 #include "semantic_octomap/map_file.h"
 #include "semantic_octomap/ros/heap_trimmer.h"
 #include "semantic_octomap/ros/map_message.h"
@@ -69,6 +70,7 @@ class SemanticMappingNodelet : public nodelet::Nodelet {
     }
     map_ = std::make_shared<SharedSemanticMap>(std::make_unique<SemanticOcTree>(params_.map));
     integrator_ = std::make_unique<LabelledCloudIntegrator>(params_.insertion);
+    keyframes_ = KeyframeGate(params_.keyframes);
     tf_listener_ = std::make_unique<tf2_ros::TransformListener>(tf_buffer_, nh);
     diagnostics_ = std::make_unique<InputDiagnostics>(nh, "roam/SemanticMapping", params_.robot_id);
 
@@ -110,6 +112,9 @@ class SemanticMappingNodelet : public nodelet::Nodelet {
                  params_.robot_id.c_str(), params_.world_frame.c_str(), params_.map.resolution,
                  params_.map.palette.size(), params_.map.num_stored_classes,
                  params_.insertion.mode == InsertionMode::kFast ? "fast" : "exact");
+    if (params_.keyframes.enabled())
+      NODELET_INFO("integrating keyframes only: clouds from %.2f m or %.2f rad from the last one integrated",
+                   params_.keyframes.min_translation, params_.keyframes.min_rotation);
   }
 
   /// ~load_on_start: resume from ~map_file. A missing file is a first start; an
@@ -209,6 +214,12 @@ class SemanticMappingNodelet : public nodelet::Nodelet {
       const Eigen::Vector3d w = sensor_to_world * Eigen::Vector3d(p.x(), p.y(), p.z());
       p = octomap::point3d(static_cast<float>(w.x()), static_cast<float>(w.y()), static_cast<float>(w.z()));
     }
+    if (!keyframes_.accept(sensor_to_world)) {
+      ++stats_.clouds_not_keyframes;
+      last_stamp_ = std::max(last_stamp_, header.stamp);
+      diagnostics_->accepted("semantic_cloud");
+      return;
+    }
     const Eigen::Vector3d origin = sensor_to_world.translation();
     const ros::WallTime start = ros::WallTime::now();
     const InsertionReport report = map_->write([&](SemanticOcTree& tree) {
@@ -219,11 +230,13 @@ class SemanticMappingNodelet : public nodelet::Nodelet {
     const double insert_ms = (ros::WallTime::now() - start).toSec() * 1e3;
     countSkippedPoints(report);
     if (!report.sensor_origin_valid) {
+      keyframes_.reset();
       drop("sensor origin outside the map", "cloud dropped: sensor origin (%.1f, %.1f, %.1f) is outside the map", origin.x(), origin.y(), origin.z());
       return;
     }
     // Clipped points cast free rays up to max_range: they change the map too.
     if (report.inserted + report.free_rays + report.clipped == 0) {
+      keyframes_.reset();
       drop("no usable point", "cloud dropped: none of its %zu points in '%s' is usable (%zu non-finite, %zu out of "
            "bounds, %zu with a class not in ~classes)", report.points, header.frame_id.c_str(), report.skipped_nonfinite,
            report.skipped_out_of_bounds, report.skipped_unknown_class);
@@ -367,6 +380,7 @@ class SemanticMappingNodelet : public nodelet::Nodelet {
   bool onReset(std_srvs::Empty::Request&, std_srvs::Empty::Response&) {
     std::lock_guard<std::mutex> lock(mutex_);
     map_->write([](SemanticOcTree& tree) { tree.clear(); });
+    keyframes_.reset();
     mapChanged();
     NODELET_INFO("map reset");
     return true;
@@ -423,6 +437,7 @@ class SemanticMappingNodelet : public nodelet::Nodelet {
       MapCodec::apply(MapCodec::decode(bytes), tree);
       return tree.getNumLeafNodes();
     });
+    keyframes_.reset();
     mapChanged();
     if (path == params_.map_file) saved_version_ = stats_.map_version;
     return leaves;
@@ -455,6 +470,7 @@ class SemanticMappingNodelet : public nodelet::Nodelet {
   std::shared_ptr<SharedSemanticMap> map_;
   std::string map_name_;  ///< under which map_ is in the SharedMapDirectory
   std::unique_ptr<LabelledCloudIntegrator> integrator_;
+  KeyframeGate keyframes_;  ///< guarded by mutex_
   tf2_ros::Buffer tf_buffer_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
   std::deque<PendingCloud> pending_;

@@ -77,22 +77,6 @@ SensorPattern sensorPatternFromRos(const ros::NodeHandle& nh) {
   badParam("sensor_type", "'pinhole' or 'lidar', got '" + type + "'");
 }
 
-namespace {
-
-/// options.validate(), whose std::invalid_argument names the bad option first, as
-/// badParam of the parameter `prefix` + that name.
-template <class Options>
-void validateAsParams(const Options& options, const std::string& prefix) {
-  try {
-    options.validate();
-  } catch (const std::invalid_argument& e) {
-    const std::string what = e.what();
-    badParam(prefix + what.substr(0, what.find(' ')), what);
-  }
-}
-
-}  // namespace
-
 PurePursuitOptions purePursuitOptionsFromRos(const ros::NodeHandle& nh) {
   PurePursuitOptions o;
   nh.param("lookahead", o.lookahead, o.lookahead);

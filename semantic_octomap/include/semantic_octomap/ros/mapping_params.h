@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "semantic_octomap/grid_projection.h"
+#include "semantic_octomap/keyframe_gate.h"
 #include "semantic_octomap/labelled_cloud_integrator.h"
 #include "semantic_octomap/semantic_octree.h"
 
@@ -19,6 +20,9 @@ struct MappingParams {
   std::string robot_id;  ///< default: the node's namespace without slashes
   SemanticOcTreeOptions map;
   InsertionOptions insertion{InsertionMode::kFast, 10.0};
+  /// ~keyframe_min_translation [m], ~keyframe_min_rotation [rad]: clouds from a sensor
+  /// pose closer than both to the last integrated one are not integrated (0, 0: all are).
+  KeyframeGateOptions keyframes;
   GridProjectionOptions projection;
   bool colour_by_height = false;  ///< ~marker_colour: "class" or "height"
   double publish_rate = 1.0;      ///< [Hz]
@@ -36,7 +40,7 @@ struct MappingParams {
   double trim_heap_period = 5.0;
 
   /// Reads ~world_frame, ~robot_id, ~resolution, ~num_stored_classes,
-  /// ~insertion_mode, ~max_range, ~sensor_model/{prob_hit, prob_miss,
+  /// ~insertion_mode, ~max_range, ~keyframe_min_translation, ~keyframe_min_rotation, ~sensor_model/{prob_hit, prob_miss,
   /// label_confidence, clamp_min, clamp_max, prior_occupancy}, ~classes, ~traversable_classes,
   /// ~projection_min_z, ~projection_max_z, ~marker_colour, ~publish_rate,
   /// ~tf_timeout, ~compress_map, ~queue_size, ~map_file, ~load_on_start,

@@ -6,6 +6,7 @@
 
 #include <ros/node_handle.h>
 
+#include <stdexcept>
 #include <string>
 
 namespace roam {
@@ -16,6 +17,18 @@ std::string namespaceRobotId(const ros::NodeHandle& nh);
 
 /// Throws std::invalid_argument("parameter ~name: why").
 [[noreturn]] void badParam(const std::string& name, const std::string& why);
+
+/// options.validate(), whose std::invalid_argument names the bad option first, as
+/// badParam of the parameter `prefix` + that name.
+template <class Options>
+void validateAsParams(const Options& options, const std::string& prefix) {
+  try {
+    options.validate();
+  } catch (const std::invalid_argument& e) {
+    const std::string what = e.what();
+    badParam(prefix + what.substr(0, what.find(' ')), what);
+  }
+}
 
 /// ~name (default `value`), which must be positive (and not NaN).
 double positiveParam(const ros::NodeHandle& private_nh, const std::string& name, double value);
