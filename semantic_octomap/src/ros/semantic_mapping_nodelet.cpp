@@ -26,8 +26,8 @@
 #include <memory>
 #include <mutex>
 
-#include "semantic_octomap/map_codec.h"
 #include "semantic_octomap/keyframe_gate.h"
+#include "semantic_octomap/map_codec.h"
 #include "semantic_octomap/map_file.h"
 #include "semantic_octomap/ros/heap_trimmer.h"
 #include "semantic_octomap/ros/map_message.h"
@@ -210,15 +210,15 @@ class SemanticMappingNodelet : public nodelet::Nodelet {
     const std_msgs::Header& header = pending.msg->header;
     const Eigen::Isometry3d sensor_to_world =
         tf2::transformToEigen(tf_buffer_.lookupTransform(params_.world_frame, header.frame_id, header.stamp));
-    for (octomap::point3d& p : pending.cloud.points) {
-      const Eigen::Vector3d w = sensor_to_world * Eigen::Vector3d(p.x(), p.y(), p.z());
-      p = octomap::point3d(static_cast<float>(w.x()), static_cast<float>(w.y()), static_cast<float>(w.z()));
-    }
     if (!keyframes_.accept(sensor_to_world)) {
       ++stats_.clouds_not_keyframes;
       last_stamp_ = std::max(last_stamp_, header.stamp);
       diagnostics_->accepted("semantic_cloud");
       return;
+    }
+    for (octomap::point3d& p : pending.cloud.points) {
+      const Eigen::Vector3d w = sensor_to_world * Eigen::Vector3d(p.x(), p.y(), p.z());
+      p = octomap::point3d(static_cast<float>(w.x()), static_cast<float>(w.y()), static_cast<float>(w.z()));
     }
     const Eigen::Vector3d origin = sensor_to_world.translation();
     const ros::WallTime start = ros::WallTime::now();
