@@ -72,6 +72,7 @@ path_follower:                  # roam/PathFollower: pure pursuit along planned_
   min_linear_speed: 0.1         # [m/s]
   goal_tolerance: 0.25          # [m]
   yaw_tolerance: 0.1            # [rad]
+  close_tracking_poses: 5       # where the lookahead's arc is not clear, track the path cell by cell for this many poses
   robot_radius: 0.5             # [m] inflation for blocked checks and local A*
   squeeze_radius: 0.0           # [m] as ssmi_planner's: blocked only where the path comes this close to an obstacle
   # footprint_radius:           # [m] the base's own radius; default robot_radius - 0.1
@@ -79,6 +80,8 @@ path_follower:                  # roam/PathFollower: pure pursuit along planned_
   check_distance: 3.0           # [m] of path ahead checked against every new projected_map
   pose_timeout: 0.5             # [s] an older pose (tf) stops the robot
   stall_timeout: 2.0            # [s] driven forward without moving 5 cm for this long: stop, BLOCKED
+  oscillation_timeout: 5.0      # [s] following a path without getting oscillation_distance anywhere for this long: stop, BLOCKED (0: off)
+  oscillation_distance: 0.2     # [m]
   # Obstacle layer from obstacle_cloud (explore.launch: the labelled cloud the mapper reads):
   # thin things the map's voxels lose (a table top's edge, a door jamb's last centimetres).
   obstacle_min_z: 0.25          # [m] above the base frame's origin (the ground): lower points are the ground (range noise)

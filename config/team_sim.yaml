@@ -33,6 +33,7 @@ plan_timeout: 30.0              # [s] a plan still executing after this counts a
 frontier_separation: 3.0        # [m] line 1: each robot in team order its best frontier this far from those taken before
 row_view_range: 4.0             # [m] how far the own row's views count (RowProgress)
 row_done_fraction: 0.2          # ready for the next round while driving once < 20 % of the ground the row would see is unknown
+row_ready_remaining: 2.0        # [m] ... or once less than this of the row is left (the next round's 4 s of iterations at 0.5 m/s)
 
 # The network edge
 max_map_bytes: 8388608          # larger map messages are dropped (8 MiB)

@@ -89,7 +89,8 @@ endif()
 
 # --- ground truth: coverage, per-class precision / recall, entropy of a robot's map ---
 # (and the world seen from above as a map is, world_top_down.h)
-add_library(roam_sim_metrics src/ground_truth_metrics.cpp src/metrics_csv.cpp src/world_top_down.cpp)
+add_library(roam_sim_metrics src/ground_truth_metrics.cpp src/metrics_csv.cpp src/recent_metrics_records.cpp
+            src/world_top_down.cpp)
 target_include_directories(roam_sim_metrics PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(roam_sim_metrics PUBLIC roam_semantic_octomap roam_sim_worlds Eigen3::Eigen)
 

@@ -14,6 +14,7 @@ add_library(roam_ssmi_planner
   src/robot_trail.cpp
   src/motion_check.cpp
   src/recent_obstacles.cpp
+  src/progress_watchdog.cpp
 )
 target_include_directories(roam_ssmi_planner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 find_package(Eigen3 REQUIRED)
@@ -33,8 +34,9 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_pure_pursuit test/test_pure_pursuit.cpp)
   catkin_add_gtest(test_motion_check test/test_motion_check.cpp)
   catkin_add_gtest(test_recent_obstacles test/test_recent_obstacles.cpp)
+  catkin_add_gtest(test_progress_watchdog test/test_progress_watchdog.cpp)
   foreach(t test_semantic_information test_trajectory_information test_exploration test_exploration_supervisor
-            test_pure_pursuit test_motion_check test_recent_obstacles)
+            test_pure_pursuit test_motion_check test_recent_obstacles test_progress_watchdog)
     target_link_libraries(${t} roam_ssmi_planner GTest::gtest_main)
   endforeach()
 endif()

@@ -7,9 +7,11 @@
 // while the team explored (from when the team maps' mean coverage reached
 // ~explore_coverage_from until it reached ~explore_coverage_to), as the median of the
 // values of the integrations in each window. The coverage is compared while the team
-// explores because in the small office every robot that gets through the doors ends
-// near the same ~0.97 of observable ground (a fast solo by ~60 s), and over a window
-// of a minute: how fast it gets there is what a team changes.
+// explores, over a window of a minute, because every robot that gets through the doors
+// ends near the same ~0.99 of observable ground: how fast it gets there is what a team
+// changes. In the 20 m office the team maps reached 0.96 by 93 s and solo 0.65 by
+// 111 s (one run); in the 12 m office a fast solo was at 0.93 by 51 s, level with a team
+// whose first rounds (Alg. 7's k_p iterations before anyone drives) had been slow.
 #include <diagnostic_msgs/DiagnosticArray.h>
 #include <gtest/gtest.h>
 #include <roam/GetSemanticOctomap.h>
@@ -168,10 +170,16 @@ TEST_F(Team, CoversMoreThanOneRobotAndAgreesMoreAtTheEnd) {
   ros::NodeHandle("~").getParam("coverage_window", coverage_window);
   std::map<std::string, double> coverage_sum;
   int coverage_samples = 0;
+  // Every sample as "t: solo robot1 robot2 robot3", for the failure messages (CI shows those).
+  std::string coverage_trace;
   while (ros::ok() && elapsed() < budget) {
     ros::WallDuration(5.0).sleep();
     const double t = elapsed();
     const std::map<std::string, double> now = report(t, office);
+    char sample[96];
+    std::snprintf(sample, sizeof sample, "\n  %3.0f s: %.3f %.3f %.3f %.3f", t, now.at("solo"), now.at(kTeam[0]),
+                  now.at(kTeam[1]), now.at(kTeam[2]));
+    coverage_trace += sample;
     if (std::fabs(t - coverage_time) <= coverage_window / 2) {
       ++coverage_samples;
       for (const auto& [id, c] : now) coverage_sum[id] += c;
@@ -191,7 +199,8 @@ TEST_F(Team, CoversMoreThanOneRobotAndAgreesMoreAtTheEnd) {
     const double team = coverage_sum[id] / coverage_samples;
     const double from = coverage_time - coverage_window / 2, to = coverage_time + coverage_window / 2;
     std::printf("%s: coverage %.3f against solo's %.3f from %.0f to %.0f s\n", id.c_str(), team, solo, from, to);
-    EXPECT_GT(team, solo) << id << "'s team map against the lone robot's map from " << from << " to " << to << " s";
+    EXPECT_GT(team, solo) << id << "'s team map against the lone robot's map from " << from << " to " << to
+                          << " s; ground coverage of solo and robot1-3 over time:" << coverage_trace;
     TeamRobot& r = robots_[id];
     std::lock_guard<std::mutex> lock(r.mutex);
     const double exploring = medianPhi(r.phi_per_integration, *exploring_from, *exploring_to),

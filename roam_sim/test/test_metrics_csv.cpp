@@ -1,5 +1,7 @@
-// The metrics CSV: exact header and rows, quoting, whole-file writes and the append log.
+// The metrics CSV: exact header and rows, quoting, whole-file writes and the append log;
+// the bounded list of recent records that ~write_csv writes.
 #include "roam_sim/metrics_csv.h"
+#include "roam_sim/recent_metrics_records.h"
 
 #include <gtest/gtest.h>
 
@@ -114,6 +116,28 @@ TEST(MetricsCsv, LogAppendsRecordsAndKeepsOneHeader) {
   EXPECT_EQ(readFile(path), "time,something else\n1,2\n") << "a foreign file is left alone";
   std::remove(path.c_str());
   EXPECT_THROW(MetricsCsvLog("/nonexistent/dir/log.csv", palette()), std::runtime_error);
+}
+
+TEST(RecentMetricsRecords, KeepsTheNewestInOrderAndCountsTheDropped) {
+  RecentMetricsRecords recent(3);
+  for (uint64_t v = 1; v <= 2; ++v) recent.add(record(v));
+  ASSERT_EQ(recent.records().size(), 2u);
+  EXPECT_EQ(recent.dropped(), 0u);
+  for (uint64_t v = 3; v <= 7; ++v) recent.add(record(v));
+  const std::vector<MetricsRecord> kept = recent.records();
+  ASSERT_EQ(kept.size(), 3u);
+  EXPECT_EQ(kept[0].map_version, 5u);
+  EXPECT_EQ(kept[1].map_version, 6u);
+  EXPECT_EQ(kept[2].map_version, 7u);
+  EXPECT_EQ(recent.dropped(), 4u);
+  EXPECT_EQ(metricsCsvRows(kept[2], palette()), metricsCsvRows(record(7), palette())) << "kept whole";
+
+  RecentMetricsRecords one(1);
+  one.add(record(1));
+  one.add(record(2));
+  ASSERT_EQ(one.records().size(), 1u);
+  EXPECT_EQ(one.records()[0].map_version, 2u);
+  EXPECT_THROW(RecentMetricsRecords(0), std::invalid_argument);
 }
 
 }  // namespace

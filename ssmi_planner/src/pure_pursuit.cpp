@@ -27,6 +27,7 @@ void PurePursuitOptions::validate() const {
   positive(yaw_tolerance, "yaw_tolerance");
   if (!(min_linear_speed >= 0.0 && min_linear_speed <= max_linear_speed))
     throw std::invalid_argument("min_linear_speed must be in [0, max_linear_speed]");
+  if (close_tracking_poses < 0) throw std::invalid_argument("close_tracking_poses must not be negative");
 }
 
 PurePursuit::PurePursuit(const PurePursuitOptions& options) : options_(options) { options_.validate(); }
@@ -34,6 +35,7 @@ PurePursuit::PurePursuit(const PurePursuitOptions& options) : options_(options) 
 void PurePursuit::setPath(std::vector<PlanarPose> path) {
   path_ = std::move(path);
   progress_ = 0;
+  close_until_.reset();
   turn_on_spot_ = !path_.empty() && std::all_of(path_.begin(), path_.end(), [&](const PlanarPose& p) {
     return distance(p, path_.front()) <= options_.goal_tolerance;
   });
@@ -102,6 +104,18 @@ PurePursuitCommand PurePursuit::step(const PlanarPose& robot, double lookahead) 
   command.linear = v;
   command.angular = v * curvature;
   return command;
+}
+
+PurePursuitCommand PurePursuit::stepKeepingClear(const PlanarPose& robot,
+                                                 const std::function<bool(const PurePursuitCommand&)>& clear,
+                                                 double close_lookahead) {
+  if (!close_until_ || progress_ >= *close_until_) {
+    close_until_.reset();
+    const PurePursuitCommand command = step(robot);
+    if (command.reached || clear(command)) return command;
+    close_until_ = progress_ + static_cast<std::size_t>(options_.close_tracking_poses);
+  }
+  return step(robot, close_lookahead);
 }
 
 }  // namespace roam

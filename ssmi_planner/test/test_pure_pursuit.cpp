@@ -1,10 +1,13 @@
 // Pure pursuit in closed loop with an ideal unicycle: paths are followed closely, the
-// goal is reached and the robot stops; look-arounds turn a full circle.
+// goal is reached and the robot stops; look-arounds turn a full circle; kept clear of an
+// obstacle at a corner, the robot gets round it instead of turning back and forth.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 #include <vector>
 
+#include "ssmi_planner/motion_check.h"
 #include "ssmi_planner/pure_pursuit.h"
 
 namespace roam {
@@ -124,6 +127,81 @@ TEST(PurePursuit, AnEmptyPathOrOneAlreadyReachedStops) {
   EXPECT_TRUE(follower.step({0, 0, 0}).reached);
 }
 
+/// A corner scene: a path east to (1, 0), then turning by `turn` for 2 m; a 0.4 m block
+/// on the inside of the turn near the corner; 0.2 m cells.
+struct CornerScene {
+  std::vector<PlanarPose> path;
+  OccupancyGrid2D grid;
+  PlanarPose start;
+};
+
+CornerScene cornerScene(std::mt19937& rng) {
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  CornerScene scene;
+  const double turn = (u(rng) < 0.5 ? -1.0 : 1.0) * (0.8 + 1.4 * u(rng));
+  const Eigen::Vector2d corner(1.0, 0.0);
+  scene.path = densify({{-1, 0}, corner, corner + 2.0 * Eigen::Vector2d(std::cos(turn), std::sin(turn))});
+  OccupancyGrid2D& g = scene.grid;
+  g.resolution = 0.2;
+  g.origin_x = g.origin_y = -3.0;
+  g.width = g.height = 40;
+  g.cells.assign(1600, OccupancyGrid2D::kFree);
+  const double bx = corner.x() - 0.6 + 0.8 * u(rng), by = std::copysign(0.35 + 0.3 * u(rng), turn);
+  for (int y = 0; y < g.height; ++y)
+    for (int x = 0; x < g.width; ++x)
+      if (std::fabs(g.origin_x + (x + 0.5) * g.resolution - bx) < 0.25 &&
+          std::fabs(g.origin_y + (y + 0.5) * g.resolution - by) < 0.25)
+        g.cells[static_cast<size_t>(y) * g.width + x] = OccupancyGrid2D::kOccupied;
+  scene.start = {-1.0 + 0.3 * u(rng), 0.2 * (u(rng) - 0.5), 0.5 * (u(rng) - 0.5)};
+  return scene;
+}
+
+/// Drives the scene as roam/PathFollower does (commands checked with motionIsClear for a
+/// 0.3 m base over 0.6 s, a cell's lookahead where they are not clear); false when the
+/// robot stayed within 0.2 m for 5 s before reaching the end.
+bool getsRound(const CornerScene& scene, int close_tracking_poses) {
+  PurePursuitOptions options;
+  options.close_tracking_poses = close_tracking_poses;
+  PurePursuit follower(options);
+  follower.setPath(scene.path);
+  PlanarPose pose = scene.start;
+  Eigen::Vector2d watched = pose.position();
+  double watched_since = 0.0;
+  const double dt = 0.05;
+  for (int k = 0; k < 1200; ++k) {
+    const auto clear = [&](const PurePursuitCommand& c) {
+      return motionIsClear(scene.grid, 0.3, pose, c.linear, c.angular, 0.6);
+    };
+    const PurePursuitCommand c = follower.stepKeepingClear(pose, clear, scene.grid.resolution);
+    if (c.reached) return true;
+    pose.x += c.linear * std::cos(pose.yaw) * dt;
+    pose.y += c.linear * std::sin(pose.yaw) * dt;
+    pose.yaw = wrapAngle(pose.yaw + c.angular * dt);
+    if ((pose.position() - watched).norm() > 0.2) {
+      watched = pose.position();
+      watched_since = k * dt;
+    }
+    if (k * dt - watched_since > 5.0) return false;
+  }
+  return false;
+}
+
+TEST(PurePursuit, KeptClearOfACornerObstacleItGetsRoundInsteadOfTurningBackAndForth) {
+  // Switching back to the lookahead as soon as its command is clear again (0 poses of
+  // close tracking, as the follower did) leaves the robot turning on the spot at many
+  // of these corners; tracking closely for a few poses gets it round every one.
+  std::mt19937 rng(1);
+  int stuck_switching_back = 0, stuck = 0;
+  const int scenes = 200;
+  for (int i = 0; i < scenes; ++i) {
+    const CornerScene scene = cornerScene(rng);
+    stuck_switching_back += !getsRound(scene, 0);
+    stuck += !getsRound(scene, PurePursuitOptions().close_tracking_poses);
+  }
+  EXPECT_GT(stuck_switching_back, scenes / 10) << "the scenes must hold the corners where that happens";
+  EXPECT_EQ(stuck, 0) << "of " << scenes << " corner scenes";
+}
+
 TEST(PurePursuit, RejectsBadOptions) {
   PurePursuitOptions options;
   options.lookahead = 0.0;
@@ -133,6 +211,9 @@ TEST(PurePursuit, RejectsBadOptions) {
   EXPECT_THROW(PurePursuit{options}, std::invalid_argument);
   options = PurePursuitOptions();
   options.max_angular_speed = std::nan("");
+  EXPECT_THROW(PurePursuit{options}, std::invalid_argument);
+  options = PurePursuitOptions();
+  options.close_tracking_poses = -1;
   EXPECT_THROW(PurePursuit{options}, std::invalid_argument);
 }
 

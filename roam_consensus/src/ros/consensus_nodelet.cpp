@@ -547,6 +547,13 @@ class ConsensusNodelet : public nodelet::Nodelet {
     if (status->state == roam::FollowerStatus::REACHED || status->state == roam::FollowerStatus::BLOCKED) {
       plan_finished_ = true;
       last_path_stamp_.reset();
+    } else if (status->state == roam::FollowerStatus::FOLLOWING && row_tracked_ && !plan_finished_ &&
+               status->remaining_m > 0.0 && status->remaining_m < options_.row_ready_remaining) {
+      // The next row is planned while this one's end is driven (the follower reports 0
+      // left before it has a pose or while it backs off: that is no row's end).
+      plan_finished_ = true;
+      NODELET_INFO("round %llu: %.1f m of the own row left: ready for the next round while driving",
+                   static_cast<unsigned long long>(ledger_->round()), status->remaining_m);
     }
   }
 

@@ -123,6 +123,7 @@ ConsensusNodeOptions consensusOptionsFromRos(const ros::NodeHandle& nh, const st
   o.row.range = positiveParam(nh, "row_view_range", o.row.range);
   o.row.done_fraction = nonNegativeParam(nh, "row_done_fraction", o.row.done_fraction);
   if (o.row.done_fraction >= 1.0) badParam("row_done_fraction", "must be below 1");
+  o.row_ready_remaining = nonNegativeParam(nh, "row_ready_remaining", o.row_ready_remaining);
   o.max_map_bytes = bytesParam(nh, "max_map_bytes", o.max_map_bytes);
   o.max_map_decoded_bytes = bytesParam(nh, "max_map_decoded_bytes", o.max_map_decoded_bytes);
   o.max_message_bytes = bytesParam(nh, "max_message_bytes", o.max_message_bytes);

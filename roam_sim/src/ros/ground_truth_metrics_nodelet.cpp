@@ -3,7 +3,8 @@
 // precision / recall, normalised entropy; Fig. 4.8b, Sec. 6.6.2): builds the world from
 // the same ~world* parameters as roam/SimRobot, subscribes <id>/~map_topic (semantic_octomap) for each
 // of ~robots, and every ~period evaluates each robot's newest map, publishing
-// <id>/ground_truth_metrics and keeping every evaluation for ~write_csv (and ~csv_path).
+// <id>/ground_truth_metrics and keeping the newest ~max_kept_evaluations for ~write_csv
+// (~csv_path logs every one).
 //
 // The subscriptions only store the newest message (single-threaded queue); decoding and
 // evaluating run in a timer on the multi-threaded queue, so a slow evaluation never
@@ -28,6 +29,7 @@
 
 #include "roam_sim/ground_truth_metrics.h"
 #include "roam_sim/metrics_csv.h"
+#include "roam_sim/recent_metrics_records.h"
 #include "roam_sim/ros/world_params.h"
 #include "semantic_octomap/map_codec.h"
 #include "semantic_octomap/ros/heap_trimmer.h"
@@ -214,6 +216,10 @@ class GroundTruthMetricsNodelet : public nodelet::Nodelet {
     }
     period_ = positiveParam(pnh, "period", period_);
     trim_heap_period_ = nonNegativeParam(pnh, "trim_heap_period", trim_heap_period_);
+    int max_kept = static_cast<int>(records_.capacity());
+    pnh.param("max_kept_evaluations", max_kept, max_kept);
+    if (max_kept < 1) badParam("max_kept_evaluations", "must be at least 1");
+    records_ = sim::RecentMetricsRecords(static_cast<size_t>(max_kept));
     // A team scores its robots' team maps (roam/Consensus: team_octomap).
     pnh.param("map_topic", map_topic_, map_topic_);
 
@@ -297,7 +303,12 @@ class GroundTruthMetricsNodelet : public nodelet::Nodelet {
                    record.metrics.volume_coverage, record.metrics.ground_coverage);
 
     std::lock_guard<std::mutex> lock(records_mutex_);
-    records_.push_back(record);
+    records_.add(record);
+    if (records_.dropped() == 1)
+      NODELET_WARN("more than %zu evaluations: ~write_csv writes only the newest %zu from now on "
+                   "(~max_kept_evaluations)%s",
+                   records_.capacity(), records_.capacity(),
+                   csv_log_ ? "; ~csv_path has every one" : "; set ~csv_path to log every one");
     if (csv_log_) {
       try {
         csv_log_->append(record);
@@ -309,9 +320,11 @@ class GroundTruthMetricsNodelet : public nodelet::Nodelet {
 
   bool onWriteCsv(roam::WriteCsv::Request& req, roam::WriteCsv::Response& res) {
     std::vector<sim::MetricsRecord> records;
+    uint64_t dropped = 0;
     {
       std::lock_guard<std::mutex> lock(records_mutex_);
-      records = records_;
+      records = records_.records();
+      dropped = records_.dropped();
     }
     if (req.path.empty()) {
       res.success = false;
@@ -327,7 +340,8 @@ class GroundTruthMetricsNodelet : public nodelet::Nodelet {
       return true;
     }
     res.success = true;
-    res.message = "wrote " + std::to_string(records.size()) + " evaluations to '" + req.path + "'";
+    res.message = "wrote " + std::to_string(records.size()) + " evaluations to '" + req.path + "'" +
+                  (dropped ? " (the newest; " + std::to_string(dropped) + " older ones are not kept)" : "");
     return true;
   }
 
@@ -344,7 +358,8 @@ class GroundTruthMetricsNodelet : public nodelet::Nodelet {
   std::mutex maps_mutex_;
   std::atomic<bool> evaluating_{false};
   std::mutex records_mutex_;  ///< records_ and csv_log_
-  std::vector<sim::MetricsRecord> records_;
+  /// ~max_kept_evaluations (~600 B each): 10000 are 4.6 h of three robots every 5 s.
+  sim::RecentMetricsRecords records_{10000};
   std::unique_ptr<sim::MetricsCsvLog> csv_log_;
   ReasonThrottle log_throttle_;  ///< used only while evaluating_ is held
   std::unique_ptr<InputDiagnostics> diagnostics_;

@@ -2,6 +2,8 @@
 #define SSMI_PLANNER_PURE_PURSUIT_H
 
 #include <cstddef>
+#include <functional>
+#include <optional>
 #include <vector>
 
 #include "ssmi_planner/planar_pose.h"
@@ -18,6 +20,9 @@ struct PurePursuitOptions {
   double min_linear_speed = 0.1;       ///< [m/s] floor of that ramp, so the goal is reached
   double goal_tolerance = 0.25;        ///< [m]
   double yaw_tolerance = 0.1;          ///< [rad] turning on the spot
+  /// stepKeepingClear: once the lookahead's command was not clear, the path is tracked
+  /// closely until the robot has progressed this many poses along it.
+  int close_tracking_poses = 5;
   /// Throws std::invalid_argument naming the bad field.
   void validate() const;
 };
@@ -53,6 +58,18 @@ class PurePursuit {
   /// The same with another lookahead [m] (a short one tracks the path closely, e.g.
   /// where the long one would cut a corner into an obstacle).
   PurePursuitCommand step(const PlanarPose& robot, double lookahead);
+  /// The command for the robot at `robot` that `clear` accepts (e.g. motionIsClear on
+  /// the newest grid): where the lookahead's command is not clear (its arc would cut a
+  /// corner into an obstacle) the path is tracked with `close_lookahead` (e.g. a cell)
+  /// instead, and stays so for the next close_tracking_poses poses of progress.
+  /// Switching back at once alternates the two: the close command turns the robot on the
+  /// spot towards the path, which brings the lookahead's target off the heading, so its
+  /// command becomes a turn on the spot the other way, which is always clear, and then
+  /// its arc again, which is not: the robot turned back and forth in place, in team runs
+  /// for up to 30 s, until its planner gave up on the row.
+  PurePursuitCommand stepKeepingClear(const PlanarPose& robot,
+                                      const std::function<bool(const PurePursuitCommand&)>& clear,
+                                      double close_lookahead);
 
  private:
   PurePursuitCommand turnStep(const PlanarPose& robot);
@@ -62,6 +79,7 @@ class PurePursuit {
   std::vector<PlanarPose> path_;
   std::size_t progress_ = 0;
   bool turn_on_spot_ = false;
+  std::optional<std::size_t> close_until_;  ///< tracking closely until this progress
 };
 
 }  // namespace roam

@@ -29,6 +29,7 @@
 #include "ssmi_planner/grid_path_planner.h"
 #include "ssmi_planner/motion_check.h"
 #include "ssmi_planner/planar_pose.h"
+#include "ssmi_planner/progress_watchdog.h"
 #include "ssmi_planner/pure_pursuit.h"
 #include "ssmi_planner/recent_obstacles.h"
 #include "ssmi_planner/robot_trail.h"
@@ -90,6 +91,10 @@ class PathFollowerNodelet : public nodelet::Nodelet {
     safety_horizon_ = nonNegativeParam(pnh, "safety_horizon", safety_horizon_);
     pnh.param("check_distance", check_distance_, check_distance_);
     stall_timeout_ = positiveParam(pnh, "stall_timeout", stall_timeout_);
+    stall_watch_ = ProgressWatchdog(kStallDistance, stall_timeout_);
+    oscillation_timeout_ = nonNegativeParam(pnh, "oscillation_timeout", oscillation_timeout_);
+    oscillation_distance_ = positiveParam(pnh, "oscillation_distance", oscillation_distance_);
+    if (oscillation_timeout_ > 0.0) oscillation_watch_.emplace(oscillation_distance_, oscillation_timeout_);
     pursuit_options_ = purePursuitOptionsFromRos(pnh);
     pursuit_ = PurePursuit(pursuit_options_);
     recent_obstacles_ = RecentObstacles(recentObstaclesOptionsFromRos(pnh));
@@ -114,6 +119,7 @@ class PathFollowerNodelet : public nodelet::Nodelet {
     diagnostics_->accepted("planned_path");
     path_stamp_ = msg->header.stamp;
     replans_ = 0;
+    if (oscillation_watch_) oscillation_watch_->reset();
     pursuit_.setPath(std::move(poses));
     state_ = pursuit_.path().empty() ? roam::FollowerStatus::IDLE : roam::FollowerStatus::FOLLOWING;
     if (state_ == roam::FollowerStatus::IDLE) stop();
@@ -213,15 +219,21 @@ class PathFollowerNodelet : public nodelet::Nodelet {
       if (!pose) {
         stop();
       } else {
-        PurePursuitCommand command = pursuit_.step(*pose);
         // Where the lookahead would cut a corner into an obstacle, track the path cell by
-        // cell: its cells keep the planner's clearance, the shortcut does not.
-        if (!command.reached && !clearAhead(*pose, command)) command = pursuit_.step(*pose, grid_.resolution);
+        // cell for a few poses: its cells keep the planner's clearance, the shortcut does not.
+        const PurePursuitCommand command = pursuit_.stepKeepingClear(
+            *pose, [&](const PurePursuitCommand& c) { return clearAhead(*pose, c); }, grid_.resolution);
         remaining = command.remaining;
         if (command.reached) {
           state_ = roam::FollowerStatus::REACHED;
           stop();
           NODELET_DEBUG("goal reached");
+        } else if (notGettingAnywhere(*pose)) {
+          state_ = roam::FollowerStatus::BLOCKED;
+          stop();
+          NODELET_WARN("no progress along the path: the robot stayed within %.2f m for %.1f s (turning back and forth "
+                       "in front of an obstacle?); stopped, the path is blocked",
+                       oscillation_distance_, oscillation_timeout_);
         } else if (stalled(*pose, command)) {
           // A bumper would have said so: an obstacle the map does not show lies just ahead
           // (a thin door leaf seen edge-on). Remember it, back off, and let the planner
@@ -331,24 +343,29 @@ class PathFollowerNodelet : public nodelet::Nodelet {
   /// Whether forward commands have not moved the robot for ~stall_timeout: it pushes
   /// against something (a bumper would say so on a real base).
   bool stalled(const PlanarPose& pose, const PurePursuitCommand& command) {
-    const ros::WallTime now = ros::WallTime::now();
     const bool pushing = command.linear > 0.5 * pursuit_options_.min_linear_speed;
-    if (!pushing || !stall_origin_ || std::hypot(pose.x - stall_origin_->x, pose.y - stall_origin_->y) > kStallDistance) {
-      stall_origin_ = pushing ? std::optional<PlanarPose>(pose) : std::nullopt;
-      stall_since_ = now;
-      return false;
-    }
-    return (now - stall_since_).toSec() >= stall_timeout_;
+    return stall_watch_.stuck(pose.position(), ros::WallTime::now().toSec(), pushing);
+  }
+
+  /// Whether the robot has followed the path for ~oscillation_timeout without getting
+  /// ~oscillation_distance anywhere, whatever it was commanded: a rotation on the spot
+  /// whose direction keeps flipping pushes nothing, so the stall check never fires, and
+  /// the robot would stand until its planner gives up (30 s in a team round).
+  bool notGettingAnywhere(const PlanarPose& pose) {
+    return oscillation_watch_ &&
+           oscillation_watch_->stuck(pose.position(), ros::WallTime::now().toSec(), !pursuit_.turningOnTheSpot());
   }
 
   void stop() {
-    stall_origin_.reset();
+    stall_watch_.reset();
+    if (oscillation_watch_) oscillation_watch_->reset();
     cmd_pub_.publish(geometry_msgs::Twist());
   }
 
   // parameters
   std::string world_frame_, base_frame_;
   double rate_ = 20.0, pose_timeout_ = 0.5, check_distance_ = 3.0, stall_timeout_ = 2.0;
+  double oscillation_timeout_ = 5.0, oscillation_distance_ = 0.2;  ///< [s] (0: off), [m]
   double footprint_radius_ = 0.4, safety_horizon_ = 0.6;
   GridPathOptions grid_options_;
   PurePursuitOptions pursuit_options_;
@@ -365,8 +382,8 @@ class PathFollowerNodelet : public nodelet::Nodelet {
   double travelled_ = 0.0;
   std::optional<PlanarPose> pose_;
   std::vector<Eigen::Vector2d> contacts_;  ///< where the base stalled against unmapped obstacles
-  std::optional<PlanarPose> stall_origin_;  ///< where forward driving started to make no progress
-  ros::WallTime stall_since_;
+  ProgressWatchdog stall_watch_{kStallDistance, 2.0};  ///< forward commands that do not move the base
+  std::optional<ProgressWatchdog> oscillation_watch_;  ///< a path followed without getting anywhere
   ros::WallTime backing_off_until_;  ///< zero unless backing off after a stall
   ReasonThrottle log_throttle_{5.0};
   std::unique_ptr<InputDiagnostics> diagnostics_;

@@ -88,6 +88,7 @@ PurePursuitOptions purePursuitOptionsFromRos(const ros::NodeHandle& nh) {
   nh.param("min_linear_speed", o.min_linear_speed, o.min_linear_speed);
   nh.param("goal_tolerance", o.goal_tolerance, o.goal_tolerance);
   nh.param("yaw_tolerance", o.yaw_tolerance, o.yaw_tolerance);
+  nh.param("close_tracking_poses", o.close_tracking_poses, o.close_tracking_poses);
   validateAsParams(o, "");
   return o;
 }

@@ -42,6 +42,11 @@ struct ConsensusNodeOptions {
   /// When the own row has done its job: the robot is ready for the next round while
   /// it still drives (~row_view_range, ~row_done_fraction).
   RowProgressOptions row;
+  /// [m] the robot is also ready once its row has less than this left to drive, so that
+  /// the next round's k_p iterations (~plan_iterations x ~plan_iteration_period, 4 s by
+  /// default: 2 m at 0.5 m/s) run while it drives the end of this one instead of while it
+  /// stands at the row's end; 0: ready when the row is reached (Alg. 8 as printed).
+  double row_ready_remaining = 0.0;
   size_t max_map_bytes = 8u << 20;     ///< larger map messages are dropped
   /// Map messages whose payload would decompress to more are dropped before anything
   /// is inflated (no decompression bombs; the demo's 50 m village team maps
@@ -64,7 +69,7 @@ struct ConsensusNodeOptions {
 /// ~plan_consensus_step, ~plan_gradient_step, ~overlap_weight, ~overlap_distance,
 /// ~gamma, ~plan_iterations, ~plan_max_step, ~horizon, ~ready_fraction,
 /// ~silence_timeout, ~map_publish_period, ~map_integrate_delay, ~plan_publish_period,
-/// ~plan_iteration_period, ~plan_timeout, ~frontier_separation, ~row_view_range, ~row_done_fraction, ~max_map_bytes, ~max_map_decoded_bytes, ~max_message_bytes,
+/// ~plan_iteration_period, ~plan_timeout, ~frontier_separation, ~row_view_range, ~row_done_fraction, ~row_ready_remaining, ~max_map_bytes, ~max_map_decoded_bytes, ~max_message_bytes,
 /// ~peer_prefix, ~world_frame, ~base_frame, ~camera_frame, ~wait_for_alignment,
 /// ~alignment_topic. Throws
 /// std::invalid_argument naming the parameter. `ns_robot_id`: the default robot id.
