@@ -382,7 +382,7 @@ class PathFollowerNodelet : public nodelet::Nodelet {
   double travelled_ = 0.0;
   std::optional<PlanarPose> pose_;
   std::vector<Eigen::Vector2d> contacts_;  ///< where the base stalled against unmapped obstacles
-  ProgressWatchdog stall_watch_{kStallDistance, 2.0};  ///< forward commands that do not move the base
+  ProgressWatchdog stall_watch_{kStallDistance, stall_timeout_};  ///< forward commands that do not move the base
   std::optional<ProgressWatchdog> oscillation_watch_;  ///< a path followed without getting anywhere
   ros::WallTime backing_off_until_;  ///< zero unless backing off after a stall
   ReasonThrottle log_throttle_{5.0};
