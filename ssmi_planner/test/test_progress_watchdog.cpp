@@ -18,6 +18,8 @@ TEST(ProgressWatchdog, StuckAfterTheTimeoutWithinTheDistance) {
   EXPECT_FALSE(watch.stuck({-0.1, 0.1}, 4.9, true));
   EXPECT_TRUE(watch.stuck({0.1, -0.1}, 5.0, true));
   EXPECT_TRUE(watch.stuck({0.1, -0.1}, 6.0, true)) << "stays stuck while nothing changes";
+  EXPECT_EQ(watch.distance(), 0.2);
+  EXPECT_EQ(watch.timeout(), 5.0);
 }
 
 TEST(ProgressWatchdog, MovingTheDistanceStartsTheWatchAgain) {

@@ -24,6 +24,8 @@ class ProgressWatchdog {
   bool stuck(const Eigen::Vector2d& position, double now, bool watched);
   /// Forgets where the watch began: the next watched position starts it again.
   void reset() { origin_.reset(); }
+  double distance() const { return distance_; }
+  double timeout() const { return timeout_; }
 
  private:
   double distance_, timeout_;

@@ -92,9 +92,9 @@ class PathFollowerNodelet : public nodelet::Nodelet {
     pnh.param("check_distance", check_distance_, check_distance_);
     stall_timeout_ = positiveParam(pnh, "stall_timeout", stall_timeout_);
     stall_watch_ = ProgressWatchdog(kStallDistance, stall_timeout_);
-    oscillation_timeout_ = nonNegativeParam(pnh, "oscillation_timeout", oscillation_timeout_);
-    oscillation_distance_ = positiveParam(pnh, "oscillation_distance", oscillation_distance_);
-    if (oscillation_timeout_ > 0.0) oscillation_watch_.emplace(oscillation_distance_, oscillation_timeout_);
+    const double oscillation_timeout = nonNegativeParam(pnh, "oscillation_timeout", 5.0);
+    const double oscillation_distance = positiveParam(pnh, "oscillation_distance", 0.2);
+    if (oscillation_timeout > 0.0) oscillation_watch_.emplace(oscillation_distance, oscillation_timeout);
     pursuit_options_ = purePursuitOptionsFromRos(pnh);
     pursuit_ = PurePursuit(pursuit_options_);
     recent_obstacles_ = RecentObstacles(recentObstaclesOptionsFromRos(pnh));
@@ -233,7 +233,7 @@ class PathFollowerNodelet : public nodelet::Nodelet {
           stop();
           NODELET_WARN("no progress along the path: the robot stayed within %.2f m for %.1f s (turning back and forth "
                        "in front of an obstacle?); stopped, the path is blocked",
-                       oscillation_distance_, oscillation_timeout_);
+                       oscillation_watch_->distance(), oscillation_watch_->timeout());
         } else if (stalled(*pose, command)) {
           // A bumper would have said so: an obstacle the map does not show lies just ahead
           // (a thin door leaf seen edge-on). Remember it, back off, and let the planner
@@ -365,7 +365,6 @@ class PathFollowerNodelet : public nodelet::Nodelet {
   // parameters
   std::string world_frame_, base_frame_;
   double rate_ = 20.0, pose_timeout_ = 0.5, check_distance_ = 3.0, stall_timeout_ = 2.0;
-  double oscillation_timeout_ = 5.0, oscillation_distance_ = 0.2;  ///< [s] (0: off), [m]
   double footprint_radius_ = 0.4, safety_horizon_ = 0.6;
   GridPathOptions grid_options_;
   PurePursuitOptions pursuit_options_;
@@ -383,7 +382,8 @@ class PathFollowerNodelet : public nodelet::Nodelet {
   std::optional<PlanarPose> pose_;
   std::vector<Eigen::Vector2d> contacts_;  ///< where the base stalled against unmapped obstacles
   ProgressWatchdog stall_watch_{kStallDistance, stall_timeout_};  ///< forward commands that do not move the base
-  std::optional<ProgressWatchdog> oscillation_watch_;  ///< a path followed without getting anywhere
+  /// A path followed without getting anywhere (~oscillation_distance in ~oscillation_timeout; unset: off).
+  std::optional<ProgressWatchdog> oscillation_watch_;
   ros::WallTime backing_off_until_;  ///< zero unless backing off after a stall
   ReasonThrottle log_throttle_{5.0};
   std::unique_ptr<InputDiagnostics> diagnostics_;
