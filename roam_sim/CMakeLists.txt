@@ -90,7 +90,7 @@ endif()
 # --- ground truth: coverage, per-class precision / recall, entropy of a robot's map ---
 # (and the world seen from above as a map is, world_top_down.h)
 add_library(roam_sim_metrics src/ground_truth_metrics.cpp src/metrics_csv.cpp src/recent_metrics_records.cpp
-            src/world_top_down.cpp)
+            src/reused_map_tree.cpp src/world_top_down.cpp)
 target_include_directories(roam_sim_metrics PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(roam_sim_metrics PUBLIC roam_semantic_octomap roam_sim_worlds Eigen3::Eigen)
 
@@ -112,6 +112,8 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_ground_truth_metrics roam_sim_metrics GTest::gtest_main)
   catkin_add_gtest(test_metrics_csv test/test_metrics_csv.cpp)
   target_link_libraries(test_metrics_csv roam_sim_metrics GTest::gtest_main)
+  catkin_add_gtest(test_reused_map_tree test/test_reused_map_tree.cpp)
+  target_link_libraries(test_reused_map_tree roam_sim_metrics GTest::gtest_main)
   catkin_add_gtest(test_world_top_down test/test_world_top_down.cpp)
   target_link_libraries(test_world_top_down roam_sim_metrics roam_sim_worlds GTest::gtest_main)
 endif()

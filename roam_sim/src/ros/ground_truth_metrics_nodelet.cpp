@@ -30,6 +30,7 @@
 #include "roam_sim/ground_truth_metrics.h"
 #include "roam_sim/metrics_csv.h"
 #include "roam_sim/recent_metrics_records.h"
+#include "roam_sim/reused_map_tree.h"
 #include "roam_sim/ros/world_params.h"
 #include "semantic_octomap/map_codec.h"
 #include "semantic_octomap/ros/heap_trimmer.h"
@@ -89,9 +90,10 @@ struct BadMap : std::runtime_error {
   std::string reason;
 };
 
-/// The map of a message, in a tree of the message's own resolution and K_s (a map is
+/// The map of a message, in `tree` at the message's own resolution and K_s (a map is
 /// evaluated at its resolution) and the node's palette, which the map's must equal.
-std::unique_ptr<SemanticOcTree> mapFromMessage(const roam::SemanticOctomap& msg, const ClassPalette& palette) {
+const SemanticOcTree& mapFromMessage(const roam::SemanticOctomap& msg, const ClassPalette& palette,
+                                     sim::ReusedMapTree& tree) {
   if (msg.codec != MapCodec::kName)
     throw BadMap("unknown codec", "codec '" + msg.codec + "' is not " + MapCodec::kName);
   if (msg.is_delta) throw BadMap("a delta", "it is a delta; only full maps can be evaluated");
@@ -112,19 +114,11 @@ std::unique_ptr<SemanticOcTree> mapFromMessage(const roam::SemanticOctomap& msg,
   if (decoded.class_ids != ids)
     throw BadMap("other class ids",
                  "its class ids " + idList(decoded.class_ids) + " are not those of ~classes " + idList(ids));
-  SemanticOcTreeOptions options;
-  options.resolution = decoded.resolution;
-  options.num_stored_classes = decoded.num_stored_classes;
-  options.palette = palette;
-  std::unique_ptr<SemanticOcTree> tree;
   try {
-    options.validate();
-    tree = std::make_unique<SemanticOcTree>(options);
-    MapCodec::apply(decoded, *tree);
+    return tree.load(decoded);
   } catch (const std::exception& e) {
     throw BadMap("undecodable", std::string("unusable: ") + e.what());
   }
-  return tree;
 }
 
 roam::GroundTruthMetrics toMessage(const sim::MetricsRecord& r, const std_msgs::Header& header) {
@@ -210,6 +204,7 @@ class GroundTruthMetricsNodelet : public nodelet::Nodelet {
     if (!pnh.hasParam("classes"))
       badParam("classes", "missing: load the palette of the world (config/classes_office.yaml or classes_village.yaml)");
     palette_ = paletteFromParam(pnh, "classes");
+    map_tree_ = std::make_unique<sim::ReusedMapTree>(palette_);
     for (const std::string& id : robotsParam(pnh)) {
       robots_.emplace_back();
       robots_.back().id = id;
@@ -263,8 +258,8 @@ class GroundTruthMetricsNodelet : public nodelet::Nodelet {
         evaluated = true;
       }
     }
-    // The decoded tree was the process's peak (several MB in an RSS of 25-35 MiB):
-    // its pages go back now, not up to ~trim_heap_period later.
+    // The decoded leaves were the process's peak beside the map tree, which is kept
+    // (ReusedMapTree): their pages go back now, not up to ~trim_heap_period later.
     if (evaluated && heap_trimmer_) HeapTrimmer::trimNow();
     evaluating_ = false;
   }
@@ -275,8 +270,8 @@ class GroundTruthMetricsNodelet : public nodelet::Nodelet {
     const ros::WallTime start = ros::WallTime::now();
     sim::MetricsRecord record;
     try {
-      const std::unique_ptr<SemanticOcTree> map = mapFromMessage(msg, palette_);
-      record.metrics = sim::evaluateMap(*map, *world_, options_);
+      const SemanticOcTree& map = mapFromMessage(msg, palette_, *map_tree_);
+      record.metrics = sim::evaluateMap(map, *world_, options_);
     } catch (const BadMap& e) {
       if (diagnostics_->dropped(robot.id + " map", e.reason))
         NODELET_ERROR("map dropped: %s/%s version %llu: %s; the previous metrics stand",
@@ -357,6 +352,7 @@ class GroundTruthMetricsNodelet : public nodelet::Nodelet {
   std::vector<Robot> robots_;  ///< from ~robots; never resized after onInit
   std::mutex maps_mutex_;
   std::atomic<bool> evaluating_{false};
+  std::unique_ptr<sim::ReusedMapTree> map_tree_;  ///< used only while evaluating_ is held
   std::mutex records_mutex_;  ///< records_ and csv_log_
   /// ~max_kept_evaluations (~600 B each): 10000 are 4.6 h of three robots every 5 s.
   sim::RecentMetricsRecords records_{10000};
