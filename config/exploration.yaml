@@ -76,6 +76,7 @@ path_follower:                  # roam/PathFollower: pure pursuit along planned_
   robot_radius: 0.5             # [m] inflation for blocked checks and local A*
   squeeze_radius: 0.0           # [m] as ssmi_planner's: blocked only where the path comes this close to an obstacle
   # footprint_radius:           # [m] the base's own radius; default robot_radius - 0.1
+  footprint_padding: 0.05       # [m] each command must keep the footprint this much farther off obstacles
   safety_horizon: 0.6           # [s] each command must keep the footprint clear this long
   check_distance: 3.0           # [m] of path ahead checked against every new projected_map
   pose_timeout: 0.5             # [s] an older pose (tf) stops the robot

@@ -88,6 +88,7 @@ class PathFollowerNodelet : public nodelet::Nodelet {
     footprint_radius_ =
         nonNegativeParam(pnh, "footprint_radius", std::max(0.0, grid_options_.robot_radius - 0.1));
     trail_ = RobotTrail(footprint_radius_);
+    footprint_padding_ = nonNegativeParam(pnh, "footprint_padding", footprint_padding_);
     safety_horizon_ = nonNegativeParam(pnh, "safety_horizon", safety_horizon_);
     pnh.param("check_distance", check_distance_, check_distance_);
     stall_timeout_ = positiveParam(pnh, "stall_timeout", stall_timeout_);
@@ -333,11 +334,11 @@ class PathFollowerNodelet : public nodelet::Nodelet {
     NODELET_INFO("re-planned around a newly mapped obstacle (%u on this path)", replans_);
   }
 
-  /// Whether the command keeps the footprint clear of the obstacles in the newest grid for
-  /// ~safety_horizon seconds.
+  /// Whether the command keeps the footprint, padded by ~footprint_padding, clear of the
+  /// obstacles in the newest grid for ~safety_horizon seconds.
   bool clearAhead(const PlanarPose& pose, const PurePursuitCommand& command) const {
-    return !checked_grid_ ||
-           motionIsClear(*checked_grid_, footprint_radius_, pose, command.linear, command.angular, safety_horizon_);
+    return !checked_grid_ || motionIsClear(*checked_grid_, footprint_radius_ + footprint_padding_, pose, command.linear,
+                                           command.angular, safety_horizon_);
   }
 
   /// Whether forward commands have not moved the robot for ~stall_timeout: it pushes
@@ -366,6 +367,9 @@ class PathFollowerNodelet : public nodelet::Nodelet {
   std::string world_frame_, base_frame_;
   double rate_ = 20.0, pose_timeout_ = 0.5, check_distance_ = 3.0, stall_timeout_ = 2.0;
   double footprint_radius_ = 0.4, safety_horizon_ = 0.6;
+  /// [m] ~footprint_padding (costmap_2d's name): with none, the check let the base drive
+  /// tangent to a door leaf at 0 mm, and the simulator counted the graze as a collision.
+  double footprint_padding_ = 0.05;
   GridPathOptions grid_options_;
   PurePursuitOptions pursuit_options_;
 
