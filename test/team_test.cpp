@@ -192,8 +192,9 @@ TEST_F(Team, CoversMoreThanOneRobotAndAgreesMoreAtTheEnd) {
     if (!exploring_to && team_coverage >= explore_to) exploring_to = ros::WallTime::now();
   }
   ASSERT_GT(coverage_samples, 0);
-  ASSERT_TRUE(exploring_from && exploring_to) << "the team maps never covered " << explore_to << " of the ground; ground coverage of solo and robot1-3 over time:"
-      << coverage_trace;
+  ASSERT_TRUE(exploring_from && exploring_to)
+      << "the team maps never covered " << explore_to
+      << " of the ground; ground coverage of solo and robot1-3 over time:" << coverage_trace;
   const double solo = coverage_sum["solo"] / coverage_samples;
   const ros::WallTime end_from = start + ros::WallDuration(budget - window), end_to = ros::WallTime::now();
   for (const std::string& id : kTeam) {

@@ -13,10 +13,11 @@ namespace sim {
 /// The one tree that full maps are decoded into, refilled map after map.
 ///
 /// roam/GroundTruthMetrics decodes a robot's whole map every few seconds. A new tree per
-/// map made and freed ~10^5 small nodes (each with its class entries) every time, and
-/// glibc kept a varying share of those pages after freeing them: the metrics managers'
-/// RSS moved between levels 2-4 MiB apart over a 30-minute soak. Refilling the same tree
-/// reuses the freed chunks at once, so the process stays at the largest map's size.
+/// map made and freed its small nodes and their class entries (2.3 MB of nodes for a team
+/// map of the office, heaptrack) every time, and glibc kept a varying share of those
+/// pages: the metrics managers' RSS stepped by 3-5 MiB and stayed there in 30-minute
+/// soaks. Refilling the same tree reuses the freed chunks at once; with it the soaks'
+/// metrics managers grew by less than 3.5 % and did not step.
 class ReusedMapTree {
  public:
   /// Maps must have this palette (the caller checks the ids before load()).
