@@ -51,6 +51,11 @@ if(CATKIN_ENABLE_TESTING)
   target_include_directories(roam_explore_test PRIVATE ${catkin_INCLUDE_DIRS})
   target_link_libraries(roam_explore_test ${catkin_LIBRARIES} roam_semantic_octomap_ros roam_sim_ros roam_sim_metrics)
   add_dependencies(roam_explore_test roam_sim_nodelets roam_semantic_octomap_nodelets roam_ssmi_planner_nodelets)
+  # roam/PathFollower alone on launch/sim_robot.launch: ~pause.
+  add_rostest_gtest(roam_path_follower_test path_follower.test path_follower_test.cpp)
+  target_include_directories(roam_path_follower_test PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(roam_path_follower_test ${catkin_LIBRARIES})
+  add_dependencies(roam_path_follower_test roam_sim_nodelets roam_ssmi_planner_nodelets ${roam_EXPORTED_TARGETS})
   # roam/ViewpointOptimizer on a synthetic map and frontier paths sent by the test.
   add_rostest_gtest(roam_viewpoint_optimizer_test viewpoint_optimizer.test viewpoint_optimizer_test.cpp)
   target_include_directories(roam_viewpoint_optimizer_test PRIVATE ${catkin_INCLUDE_DIRS})

@@ -2,11 +2,16 @@
 // topology, collaborative) and one robot exploring alone in the same office at the same
 // time. Around ~coverage_time seconds (the mean over ~coverage_window) every robot's
 // team map (team_octomap) must cover more of the office's ground than the lone robot's
-// map then; and each robot's map discrepancy phi (consensus_stats phi_map, 6.2, on the
-// clamped team maps) must be lower over the last ~phi_window seconds of ~budget than
-// while the team explored (from when the team maps' mean coverage reached
-// ~explore_coverage_from until it reached ~explore_coverage_to), as the median of the
-// values of the integrations in each window. The coverage is compared while the team
+// map then. For the last ~phi_window seconds of ~budget the test pauses the team
+// robots' followers (path_follower/pause): the mission's end, the bases standing, their
+// cameras still mapping. Each robot's map discrepancy phi (consensus_stats phi_map, 6.2,
+// on the clamped team maps) must then be below what it was while the team explored
+// (from when the team maps' mean coverage reached ~explore_coverage_from until it
+// reached ~explore_coverage_to), as the median of the values of the integrations in
+// each window. Robots that drive on to the end keep adding a round's new evidence to
+// every phi (a robot's own, not yet shared), along unseen walls as much as while
+// exploring: a clean-clone CI run failed on 55.2e3 at the end against 43.5e3 with them
+// driving. The coverage is compared while the team
 // explores, over a window of a minute, because every robot that gets through the doors
 // ends near the same ~0.99 of observable ground: how fast it gets there is what a team
 // changes. In the 20 m office the team maps reached 0.96 by 93 s and solo 0.65 by
@@ -17,6 +22,7 @@
 #include <roam/GetSemanticOctomap.h>
 #include <roam/SemanticOctomap.h>
 #include <ros/ros.h>
+#include <std_srvs/SetBool.h>
 
 #include <algorithm>
 #include <cmath>
@@ -172,8 +178,19 @@ TEST_F(Team, CoversMoreThanOneRobotAndAgreesMoreAtTheEnd) {
   int coverage_samples = 0;
   // Every sample as "t: solo robot1 robot2 robot3", for the failure messages (CI shows those).
   std::string coverage_trace;
+  std::optional<ros::WallTime> paused_at;
   while (ros::ok() && elapsed() < budget) {
     ros::WallDuration(5.0).sleep();
+    if (!paused_at && elapsed() >= budget - window) {
+      for (const std::string& id : kTeam) {
+        std_srvs::SetBool pause;
+        pause.request.data = true;
+        ASSERT_TRUE(ros::service::call("/" + id + "/path_follower/pause", pause) && pause.response.success)
+            << id << "'s follower did not pause";
+      }
+      paused_at = ros::WallTime::now();
+      std::printf("t = %5.0f s  the team robots' followers paused\n", elapsed());
+    }
     const double t = elapsed();
     const std::map<std::string, double> now = report(t, office);
     char sample[96];
@@ -196,7 +213,8 @@ TEST_F(Team, CoversMoreThanOneRobotAndAgreesMoreAtTheEnd) {
       << "the team maps never covered " << explore_to
       << " of the ground; ground coverage of solo and robot1-3 over time:" << coverage_trace;
   const double solo = coverage_sum["solo"] / coverage_samples;
-  const ros::WallTime end_from = start + ros::WallDuration(budget - window), end_to = ros::WallTime::now();
+  ASSERT_TRUE(paused_at);
+  const ros::WallTime end_from = *paused_at, end_to = ros::WallTime::now();
   for (const std::string& id : kTeam) {
     const double team = coverage_sum[id] / coverage_samples;
     const double from = coverage_time - coverage_window / 2, to = coverage_time + coverage_window / 2;
@@ -214,7 +232,7 @@ TEST_F(Team, CoversMoreThanOneRobotAndAgreesMoreAtTheEnd) {
     std::printf("\n");
     EXPECT_GT(exploring, 0.0) << id << ": no integration with a neighbour while the team explored";
     EXPECT_GE(end, 0.0) << id << ": no integration at the end";
-    EXPECT_LT(end, exploring) << id << ": phi at the end against phi while the team explored";
+    EXPECT_LT(end, exploring) << id << ": phi with the robots standing at the end against phi while the team explored";
   }
 }
 

@@ -7,6 +7,8 @@ uint8 BLOCKED = 3    # an obstacle closed the path and no way around it exists; 
 
 std_msgs/Header header
 uint8 state
+# Whether ~pause holds the base standing (state is still what it would follow).
+bool paused
 # header.stamp of the planned_path this status is about (tells plans apart).
 time path_stamp
 # Length of the path left, from the robot to its end [m].

@@ -2,7 +2,7 @@
 // pursuit (cmd_vel), checks the path against every new projected_map and what the
 // depth sensor saw in the base's height band lately (obstacle_cloud), re-plans around
 // newly seen obstacles with A*, stops when nothing is reachable or the pose is lost,
-// and reports progress on follower_status. A thin adapter around roam_ssmi_planner's
+// stands while paused (~pause), and reports progress on follower_status. A thin adapter around roam_ssmi_planner's
 // PurePursuit, GridPathPlanner, RobotTrail and RecentObstacles.
 #include <geometry_msgs/Twist.h>
 #include <nav_msgs/OccupancyGrid.h>
@@ -12,6 +12,7 @@
 #include <roam/FollowerStatus.h>
 #include <ros/ros.h>
 #include <sensor_msgs/PointCloud2.h>
+#include <std_srvs/SetBool.h>
 #include <tf2_eigen/tf2_eigen.h>
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_listener.h>
@@ -68,6 +69,7 @@ class PathFollowerNodelet : public nodelet::Nodelet {
     path_sub_ = nh.subscribe("planned_path", 1, &PathFollowerNodelet::onPath, this);
     grid_sub_ = nh.subscribe("projected_map", 1, &PathFollowerNodelet::onGrid, this);
     cloud_sub_ = nh.subscribe("obstacle_cloud", 2, &PathFollowerNodelet::onCloud, this);
+    pause_srv_ = pnh.advertiseService("pause", &PathFollowerNodelet::onPause, this);
     timer_ = nh.createWallTimer(ros::WallDuration(1.0 / rate_), &PathFollowerNodelet::onControl, this);
     const RecentObstaclesOptions& o = recent_obstacles_.options();
     NODELET_INFO("path follower in '%s': lookahead %.2f m, up to %.2f m/s and %.2f rad/s, robot radius %.2f m; "
@@ -102,6 +104,24 @@ class PathFollowerNodelet : public nodelet::Nodelet {
   }
 
   // --- inputs ------------------------------------------------------------------------
+
+  /// ~pause (std_srvs/SetBool): true stops the base where it is and keeps it standing,
+  /// false drives on along the newest path. Paths, maps and obstacles are still taken
+  /// while paused (the planner goes on planning); the watchdogs start afresh on resuming,
+  /// so the time stood does not count as a stall.
+  bool onPause(std_srvs::SetBool::Request& req, std_srvs::SetBool::Response& res) {
+    if (req.data == paused_) {
+      res.message = paused_ ? "already paused" : "not paused";
+    } else {
+      paused_ = req.data;
+      stop();
+      res.message = paused_ ? "paused: the base stands" : "resumed";
+      NODELET_INFO("%s", paused_ ? "paused (~pause): the base stands until resumed"
+                                 : "resumed (~pause): following the newest path");
+    }
+    res.success = true;
+    return true;
+  }
 
   void onPath(const nav_msgs::PathConstPtr& msg) {
     if (!msg->poses.empty() && msg->header.frame_id != world_frame_) {
@@ -205,8 +225,10 @@ class PathFollowerNodelet : public nodelet::Nodelet {
       trail_.add(pose->position());
     }
     pose_ = pose;
-    double remaining = 0.0;
-    if (state_ == roam::FollowerStatus::FOLLOWING && !backing_off_until_.isZero()) {
+    // Paused, the base stands and the path left is what it was when it stopped.
+    if (!paused_) remaining_ = 0.0;
+    const bool following = !paused_ && state_ == roam::FollowerStatus::FOLLOWING;
+    if (following && !backing_off_until_.isZero()) {
       if (ros::WallTime::now() < backing_off_until_) {
         geometry_msgs::Twist twist;
         twist.linear.x = -kBackOffSpeed;
@@ -216,7 +238,7 @@ class PathFollowerNodelet : public nodelet::Nodelet {
         state_ = roam::FollowerStatus::BLOCKED;
         stop();
       }
-    } else if (state_ == roam::FollowerStatus::FOLLOWING) {
+    } else if (following) {
       if (!pose) {
         stop();
       } else {
@@ -224,7 +246,7 @@ class PathFollowerNodelet : public nodelet::Nodelet {
         // cell for a few poses: its cells keep the planner's clearance, the shortcut does not.
         const PurePursuitCommand command = pursuit_.stepKeepingClear(
             *pose, [&](const PurePursuitCommand& c) { return clearAhead(*pose, c); }, grid_.resolution);
-        remaining = command.remaining;
+        remaining_ = command.remaining;
         if (command.reached) {
           state_ = roam::FollowerStatus::REACHED;
           stop();
@@ -263,8 +285,9 @@ class PathFollowerNodelet : public nodelet::Nodelet {
     status.header.stamp = ros::Time::now();
     status.header.frame_id = world_frame_;
     status.state = state_;
+    status.paused = paused_;
     status.path_stamp = path_stamp_;
-    status.remaining_m = remaining;
+    status.remaining_m = remaining_;
     status.travelled_m = travelled_;
     status.replans = replans_;
     for (const Eigen::Vector2d& c : contacts_) {
@@ -380,6 +403,8 @@ class PathFollowerNodelet : public nodelet::Nodelet {
   std::unique_ptr<OccupancyGrid2D> checked_grid_;  ///< grid_ with the trail and obstacles: what commands are checked on
   RecentObstacles recent_obstacles_;
   uint8_t state_ = roam::FollowerStatus::IDLE;
+  bool paused_ = false;  ///< ~pause: the base stands whatever the state
+  double remaining_ = 0.0;  ///< [m] of the path left at the last command
   ros::Time path_stamp_;
   uint32_t replans_ = 0;
   double travelled_ = 0.0;
@@ -397,6 +422,7 @@ class PathFollowerNodelet : public nodelet::Nodelet {
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
   ros::Publisher cmd_pub_, status_pub_;
   ros::Subscriber path_sub_, grid_sub_, cloud_sub_;
+  ros::ServiceServer pause_srv_;
   ros::WallTimer timer_;
 };
 
