@@ -13,6 +13,7 @@ add_library(roam_ssmi_planner
   src/pure_pursuit.cpp
   src/robot_trail.cpp
   src/motion_check.cpp
+  src/path_blockage.cpp
   src/recent_obstacles.cpp
   src/progress_watchdog.cpp
 )
@@ -33,10 +34,11 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_exploration_supervisor test/test_exploration_supervisor.cpp)
   catkin_add_gtest(test_pure_pursuit test/test_pure_pursuit.cpp)
   catkin_add_gtest(test_motion_check test/test_motion_check.cpp)
+  catkin_add_gtest(test_path_blockage test/test_path_blockage.cpp)
   catkin_add_gtest(test_recent_obstacles test/test_recent_obstacles.cpp)
   catkin_add_gtest(test_progress_watchdog test/test_progress_watchdog.cpp)
   foreach(t test_semantic_information test_trajectory_information test_exploration test_exploration_supervisor
-            test_pure_pursuit test_motion_check test_recent_obstacles test_progress_watchdog)
+            test_pure_pursuit test_motion_check test_path_blockage test_recent_obstacles test_progress_watchdog)
     target_link_libraries(${t} roam_ssmi_planner GTest::gtest_main)
   endforeach()
 endif()

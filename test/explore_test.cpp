@@ -85,9 +85,8 @@ TEST_F(Exploration, CoversTheOfficeWithoutCollisions) {
   EXPECT_GT(paths, 1) << "the planner published no paths to frontiers";
   EXPECT_GT(frontier_msgs, 0);
   EXPECT_GT(travelled, 5.0);
-  // The simulator reports a base pushing against a solid every 2 s; one stall the
-  // follower notices and backs off from is one or two reports, a base that keeps pushing
-  // many more.
+  // The simulator reports a base pushing against a solid every 2 s (explore.test allows
+  // none: the "no collision").
   const size_t collisions = log_.count(
       [](const rosgraph_msgs::Log& m) { return m.msg.find("collided with the world") != std::string::npos; });
   EXPECT_LE(collisions, static_cast<size_t>(max_collisions)) << "collision reports of the simulator";

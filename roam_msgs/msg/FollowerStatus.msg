@@ -18,5 +18,6 @@ float64 travelled_m
 # Local re-plans around newly mapped obstacles on this path.
 uint32 replans
 # Where the base got stuck against an obstacle the map does not show (thin door leaves,
-# unseen corners), in header.frame_id, z = 0: planners treat these points as occupied.
+# unseen corners), or stood before one it could not pass, in header.frame_id, z = 0:
+# planners treat these points as occupied.
 geometry_msgs/Point[] contacts

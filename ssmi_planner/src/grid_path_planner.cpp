@@ -15,7 +15,8 @@ GridPathPlanner::GridPathPlanner(const OccupancyGrid2D& grid, const GridPathOpti
       clear_(static_cast<size_t>(grid.width) * grid.height, 0),
       tight_(clear_.size(), 0),
       near_(clear_.size(), 0),
-      penalty_(clear_.size(), 0.0f) {
+      penalty_(clear_.size(), 0.0f),
+      distance_(clear_.size(), 0.0f) {
   if (!(options.robot_radius >= 0.0) || !(options.clearance_margin >= 0.0) || !(options.clearance_weight >= 0.0))
     throw std::invalid_argument("GridPathOptions: robot_radius, clearance_margin and clearance_weight must not be negative");
   if (!(options.squeeze_radius >= 0.0 && options.squeeze_radius <= options.robot_radius))
@@ -37,6 +38,7 @@ GridPathPlanner::GridPathPlanner(const OccupancyGrid2D& grid, const GridPathOpti
     for (int x = 0; x < grid.width; ++x) {
       const size_t i = static_cast<size_t>(y) * grid.width + x;
       const float d = distance.at<float>(y, x);
+      distance_[i] = d;
       const bool free = grid.at(x, y) == OccupancyGrid2D::kFree;
       near_[i] = d <= hard;
       clear_[i] = free && d > needed;
@@ -77,7 +79,20 @@ std::vector<uint8_t> GridPathPlanner::reachableFrom(const Eigen::Vector2i& start
 bool GridPathPlanner::mayStep(const Eigen::Vector2i& from, const Eigen::Vector2i& to) const {
   if (traversable(to) || tight(to)) return true;
   const bool inside = to.x() >= 0 && to.y() >= 0 && to.x() < grid_.width && to.y() < grid_.height;
-  return inside && !traversable(from) && !tight(from) && grid_.at(to.x(), to.y()) == OccupancyGrid2D::kFree;
+  // Leaving the inflation goes away from the obstacles or along them, never closer: the
+  // follower does not drive a base that is too close any closer, so such a step would
+  // leave it standing where it is.
+  return inside && !traversable(from) && !tight(from) && grid_.at(to.x(), to.y()) == OccupancyGrid2D::kFree &&
+         distanceInCells(to) >= distanceInCells(from);
+}
+
+float GridPathPlanner::distanceInCells(const Eigen::Vector2i& c) const {
+  return distance_[static_cast<size_t>(c.y()) * grid_.width + c.x()];
+}
+
+double GridPathPlanner::clearance(const Eigen::Vector2i& c) const {
+  const bool inside = c.x() >= 0 && c.y() >= 0 && c.x() < grid_.width && c.y() < grid_.height;
+  return inside ? distanceInCells(c) * grid_.resolution : 0.0;
 }
 
 bool GridPathPlanner::tight(const Eigen::Vector2i& c) const {

@@ -5,29 +5,71 @@
 
 namespace roam {
 
-double distanceToOccupied(const OccupancyGrid2D& grid, double x, double y, double max_distance) {
-  if (grid.resolution <= 0.0) return max_distance;
+namespace {
+
+/// Calls visit(distance, centre) for every occupied cell of `grid` whose square lies within
+/// max_distance of (x, y).
+template <class Visit>
+void forEachOccupiedWithin(const OccupancyGrid2D& grid, double x, double y, double max_distance, Visit&& visit) {
+  if (grid.resolution <= 0.0) return;
   const double r = grid.resolution;
   const int reach = static_cast<int>(std::ceil(max_distance / r)) + 1;
   const int cx = static_cast<int>(std::floor((x - grid.origin_x) / r));
   const int cy = static_cast<int>(std::floor((y - grid.origin_y) / r));
-  double best = max_distance;
   for (int j = std::max(0, cy - reach); j <= std::min(grid.height - 1, cy + reach); ++j)
     for (int i = std::max(0, cx - reach); i <= std::min(grid.width - 1, cx + reach); ++i) {
       if (grid.at(i, j) != OccupancyGrid2D::kOccupied) continue;
       // Distance to the cell's square [x0, x0 + r] x [y0, y0 + r].
       const double x0 = grid.origin_x + i * r, y0 = grid.origin_y + j * r;
       const double dx = std::max({x0 - x, 0.0, x - (x0 + r)}), dy = std::max({y0 - y, 0.0, y - (y0 + r)});
-      best = std::min(best, std::hypot(dx, dy));
+      const double d = std::hypot(dx, dy);
+      if (d <= max_distance) visit(d, Eigen::Vector2d(x0 + 0.5 * r, y0 + 0.5 * r));
     }
+}
+
+}  // namespace
+
+double distanceToOccupied(const OccupancyGrid2D& grid, double x, double y, double max_distance) {
+  double best = max_distance;
+  forEachOccupiedWithin(grid, x, y, max_distance, [&](double d, const Eigen::Vector2d&) { best = std::min(best, d); });
   return best;
 }
 
-bool motionIsClear(const OccupancyGrid2D& grid, double footprint_radius, const PlanarPose& start, double linear,
-                   double angular, double horizon_s, double step_m) {
+std::vector<Eigen::Vector2d> occupiedCellsWithin(const OccupancyGrid2D& grid, double x, double y, double max_distance) {
+  std::vector<Eigen::Vector2d> cells;
+  forEachOccupiedWithin(grid, x, y, max_distance, [&](double, const Eigen::Vector2d& c) { cells.push_back(c); });
+  return cells;
+}
+
+double signedDistanceToOccupied(const OccupancyGrid2D& grid, double x, double y, double max_distance) {
+  const double r = grid.resolution;
+  const int cx = r > 0.0 ? static_cast<int>(std::floor((x - grid.origin_x) / r)) : -1;
+  const int cy = r > 0.0 ? static_cast<int>(std::floor((y - grid.origin_y) / r)) : -1;
+  if (cx < 0 || cy < 0 || cx >= grid.width || cy >= grid.height || grid.at(cx, cy) != OccupancyGrid2D::kOccupied)
+    return distanceToOccupied(grid, x, y, max_distance);
+  // Inside an occupied cell: the way out is to the nearest square that is not occupied
+  // (cells outside the grid count as not occupied, as distanceToOccupied has it).
+  const int reach = static_cast<int>(std::ceil(max_distance / r)) + 1;
+  double best = max_distance;
+  for (int j = cy - reach; j <= cy + reach; ++j)
+    for (int i = cx - reach; i <= cx + reach; ++i) {
+      const bool inside = i >= 0 && j >= 0 && i < grid.width && j < grid.height;
+      if (inside && grid.at(i, j) == OccupancyGrid2D::kOccupied) continue;
+      const double x0 = grid.origin_x + i * r, y0 = grid.origin_y + j * r;
+      const double dx = std::max({x0 - x, 0.0, x - (x0 + r)}), dy = std::max({y0 - y, 0.0, y - (y0 + r)});
+      best = std::min(best, std::hypot(dx, dy));
+    }
+  return -best;
+}
+
+bool motionIsClear(const OccupancyGrid2D& grid, double footprint_radius, double padding, const PlanarPose& start,
+                   double linear, double angular, double horizon_s, double step_m) {
   if (linear == 0.0 || horizon_s <= 0.0) return true;
-  // What counts as too close: the footprint, or for a base already closer, where it is.
-  const double allowed = std::min(footprint_radius, distanceToOccupied(grid, start.x, start.y, footprint_radius));
+  // What counts as too close: the padded footprint; for a base inside the padding, the
+  // footprint; for a base already closer, where it is.
+  const double padded = footprint_radius + padding;
+  const double at_start = signedDistanceToOccupied(grid, start.x, start.y, padded);
+  const double allowed = at_start >= padded ? padded : std::min(footprint_radius, at_start);
   const double distance = std::fabs(linear) * horizon_s, turn = std::fabs(angular) * horizon_s;
   const int samples = std::max(1, static_cast<int>(std::ceil(std::max(distance / step_m, turn / 0.1))));
   for (int i = 1; i <= samples; ++i) {
@@ -41,7 +83,7 @@ bool motionIsClear(const OccupancyGrid2D& grid, double footprint_radius, const P
       x = start.x + radius * (std::sin(yaw) - std::sin(start.yaw));
       y = start.y - radius * (std::cos(yaw) - std::cos(start.yaw));
     }
-    if (distanceToOccupied(grid, x, y, footprint_radius) < allowed - 1e-9) return false;
+    if (signedDistanceToOccupied(grid, x, y, padded) < allowed - 1e-9) return false;
   }
   return true;
 }

@@ -11,6 +11,21 @@ namespace {
 
 double distance(const PlanarPose& a, const PlanarPose& b) { return std::hypot(a.x - b.x, a.y - b.y); }
 
+/// `command` where `clear` accepts it; else the same turn rate at half, then a quarter
+/// of its speed (a tighter arc: the base turns away before it gets closer); else that
+/// turn on the spot, which is always clear for a round base.
+PurePursuitCommand clearOrSlower(PurePursuitCommand command,
+                                 const std::function<bool(const PurePursuitCommand&)>& clear) {
+  if (command.reached || clear(command)) return command;
+  for (double scale : {0.5, 0.25}) {
+    PurePursuitCommand slower = command;
+    slower.linear *= scale;
+    if (clear(slower)) return slower;
+  }
+  command.linear = 0.0;
+  return command;
+}
+
 }  // namespace
 
 void PurePursuitOptions::validate() const {
@@ -115,7 +130,7 @@ PurePursuitCommand PurePursuit::stepKeepingClear(const PlanarPose& robot,
     if (command.reached || clear(command)) return command;
     close_until_ = progress_ + static_cast<std::size_t>(options_.close_tracking_poses);
   }
-  return step(robot, close_lookahead);
+  return clearOrSlower(step(robot, close_lookahead), clear);
 }
 
 }  // namespace roam

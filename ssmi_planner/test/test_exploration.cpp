@@ -1,26 +1,17 @@
 // Frontiers, A*, and Alg. 3's choice of the path with the highest score.
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include "corridor_map.h"
+#include "test_grids.h"
 #include "ssmi_planner/exploration_planner.h"
 
 namespace roam {
 namespace {
 
-/// A grid of `w` x `h` cells (0.2 m) filled with `fill`, origin (0, 0).
-OccupancyGrid2D grid(int w, int h, int8_t fill) {
-  OccupancyGrid2D g;
-  g.resolution = 0.2;
-  g.width = w;
-  g.height = h;
-  g.cells.assign(static_cast<size_t>(w) * h, fill);
-  return g;
-}
-
-void setRect(OccupancyGrid2D& g, int x0, int y0, int x1, int y1, int8_t v) {
-  for (int y = y0; y < y1; ++y)
-    for (int x = x0; x < x1; ++x) g.cells[static_cast<size_t>(y) * g.width + x] = v;
-}
+using test::grid;
+using test::setRect;
 
 TEST(Frontiers, BoundaryOfFreeSpaceWithUnknown) {
   OccupancyGrid2D g = grid(30, 30, OccupancyGrid2D::kUnknown);
@@ -114,6 +105,33 @@ TEST(GridPathPlanner, ARobotInsideTheInflationCanLeaveIt) {
   const auto in = planner.plan({20, 10}, {20, 2});
   ASSERT_FALSE(in.empty());
   for (size_t i = 0; i + 1 < in.size(); ++i) EXPECT_TRUE(planner.traversable(in[i])) << i;
+}
+
+TEST(GridPathPlanner, LeavesTheInflationWithoutComingCloserToAnObstacle) {
+  // Random blocks; from every free cell inside the inflation, to a far goal: the way out
+  // never steps closer to an occupied cell (the follower would not drive it, and the
+  // base stood before the obstacle until the planner gave up on the path).
+  std::mt19937 rng(4);
+  GridPathOptions options;
+  options.robot_radius = 0.45;
+  int escapes = 0;
+  for (int scene = 0; scene < 20; ++scene) {
+    const OccupancyGrid2D g = test::randomBlocks(rng);
+    const GridPathPlanner planner(g, options);
+    const Eigen::Vector2i goal(39, 39);
+    if (!planner.traversable(goal)) continue;
+    for (int y = 0; y < 40; ++y)
+      for (int x = 0; x < 40; ++x) {
+        if (g.at(x, y) != OccupancyGrid2D::kFree || planner.traversable({x, y})) continue;
+        const auto path = planner.plan({x, y}, goal);
+        if (path.empty()) continue;
+        ++escapes;
+        for (size_t i = 1; i < path.size() && !planner.traversable(path[i]); ++i)
+          ASSERT_GE(planner.clearance(path[i]), planner.clearance(path[i - 1]))
+              << "from (" << x << ", " << y << "), step " << i << " of scene " << scene;
+      }
+  }
+  EXPECT_GT(escapes, 500);
 }
 
 TEST(GridPathPlanner, SqueezesThroughAGapOnlyWhenNoRoomierWayExists) {

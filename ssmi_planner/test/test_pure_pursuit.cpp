@@ -1,6 +1,8 @@
 // Pure pursuit in closed loop with an ideal unicycle: paths are followed closely, the
 // goal is reached and the robot stops; look-arounds turn a full circle; kept clear of an
-// obstacle at a corner, the robot gets round it instead of turning back and forth.
+// obstacle at a corner, the robot does not turn back and forth, drives no command that
+// would bring it closer than its padded footprint, and gets round where the path
+// itself keeps that clearance.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -127,6 +129,10 @@ TEST(PurePursuit, AnEmptyPathOrOneAlreadyReachedStops) {
   EXPECT_TRUE(follower.step({0, 0, 0}).reached);
 }
 
+/// [m] the base of the corner scenes, and how much farther commands keep it off obstacles
+/// (roam/PathFollower's ~footprint_radius and ~footprint_padding in the simulated team).
+constexpr double kCornerFootprint = 0.3, kCornerPadding = 0.05;
+
 /// A corner scene: a path east to (1, 0), then turning by `turn` for 2 m; a 0.4 m block
 /// on the inside of the turn near the corner; 0.2 m cells.
 struct CornerScene {
@@ -134,6 +140,19 @@ struct CornerScene {
   OccupancyGrid2D grid;
   PlanarPose start;
 };
+
+/// [m] the least distance from the scene's path (its poses and the segments between)
+/// to the block.
+double pathClearance(const CornerScene& scene) {
+  double least = 1e9;
+  for (size_t i = 0; i + 1 < scene.path.size(); ++i)
+    for (int k = 0; k < 10; ++k) {
+      const Eigen::Vector2d a = scene.path[i].position(), b = scene.path[i + 1].position();
+      const Eigen::Vector2d p = a + (b - a) * (k / 10.0);
+      least = std::min(least, distanceToOccupied(scene.grid, p.x(), p.y(), 1.0));
+    }
+  return least;
+}
 
 CornerScene cornerScene(std::mt19937& rng) {
   std::uniform_real_distribution<double> u(0.0, 1.0);
@@ -156,10 +175,25 @@ CornerScene cornerScene(std::mt19937& rng) {
   return scene;
 }
 
-/// Drives the scene as roam/PathFollower does (commands checked with motionIsClear for a
-/// 0.3 m base over 0.6 s, a cell's lookahead where they are not clear); false when the
-/// robot stayed within 0.2 m for 5 s before reaching the end.
-bool getsRound(const CornerScene& scene, int close_tracking_poses) {
+/// A corner scene whose path keeps the padded base off the block (as the planner's
+/// paths keep robot_radius off mapped obstacles): a base that follows it need not touch.
+CornerScene clearCornerScene(std::mt19937& rng) {
+  for (;;) {
+    CornerScene scene = cornerScene(rng);
+    if (pathClearance(scene) >= kCornerFootprint + kCornerPadding) return scene;
+  }
+}
+
+/// How a corner scene was driven.
+struct CornerRun {
+  bool got_round = false;  ///< reached the end without standing within 0.2 m for 5 s
+  int unclear_commands = 0;  ///< driven (linear speed not 0) although motionIsClear refused them
+  int turn_reversals = 0;    ///< how often the turn rate changed sign (beyond 0.1 rad/s either way)
+};
+
+/// Drives the scene as roam/PathFollower does (commands checked with motionIsClear for the
+/// padded base over 0.6 s, a cell's lookahead where they are not clear).
+CornerRun driveCorner(const CornerScene& scene, int close_tracking_poses) {
   PurePursuitOptions options;
   options.close_tracking_poses = close_tracking_poses;
   PurePursuit follower(options);
@@ -168,12 +202,22 @@ bool getsRound(const CornerScene& scene, int close_tracking_poses) {
   Eigen::Vector2d watched = pose.position();
   double watched_since = 0.0;
   const double dt = 0.05;
+  CornerRun run;
+  double last_turn = 0.0;
   for (int k = 0; k < 1200; ++k) {
     const auto clear = [&](const PurePursuitCommand& c) {
-      return motionIsClear(scene.grid, 0.3, pose, c.linear, c.angular, 0.6);
+      return motionIsClear(scene.grid, kCornerFootprint, kCornerPadding, pose, c.linear, c.angular, 0.6);
     };
     const PurePursuitCommand c = follower.stepKeepingClear(pose, clear, scene.grid.resolution);
-    if (c.reached) return true;
+    if (c.reached) {
+      run.got_round = true;
+      return run;
+    }
+    run.unclear_commands += c.linear != 0.0 && !clear(c);
+    if (std::fabs(c.angular) > 0.1) {
+      run.turn_reversals += last_turn * c.angular < 0.0;
+      last_turn = c.angular;
+    }
     pose.x += c.linear * std::cos(pose.yaw) * dt;
     pose.y += c.linear * std::sin(pose.yaw) * dt;
     pose.yaw = wrapAngle(pose.yaw + c.angular * dt);
@@ -181,25 +225,56 @@ bool getsRound(const CornerScene& scene, int close_tracking_poses) {
       watched = pose.position();
       watched_since = k * dt;
     }
-    if (k * dt - watched_since > 5.0) return false;
+    if (k * dt - watched_since > 5.0) return run;
   }
-  return false;
+  return run;
 }
 
-TEST(PurePursuit, KeptClearOfACornerObstacleItGetsRoundInsteadOfTurningBackAndForth) {
+bool getsRound(const CornerScene& scene, int close_tracking_poses) {
+  return driveCorner(scene, close_tracking_poses).got_round;
+}
+
+TEST(PurePursuit, AtACornerObstacleItDoesNotTurnBackAndForth) {
   // Switching back to the lookahead as soon as its command is clear again (0 poses of
-  // close tracking, as the follower did) leaves the robot turning on the spot at many
-  // of these corners; tracking closely for a few poses gets it round every one.
+  // close tracking, as the follower did) turned the robot back and forth on the spot at
+  // many of these corners (in team runs for up to 30 s); tracking closely for a few
+  // poses does not.
   std::mt19937 rng(1);
-  int stuck_switching_back = 0, stuck = 0;
+  int switching_back = 0, latched = 0;
   const int scenes = 200;
   for (int i = 0; i < scenes; ++i) {
     const CornerScene scene = cornerScene(rng);
-    stuck_switching_back += !getsRound(scene, 0);
-    stuck += !getsRound(scene, PurePursuitOptions().close_tracking_poses);
+    switching_back += driveCorner(scene, 0).turn_reversals >= 4;
+    latched += driveCorner(scene, PurePursuitOptions().close_tracking_poses).turn_reversals >= 4;
   }
-  EXPECT_GT(stuck_switching_back, scenes / 10) << "the scenes must hold the corners where that happens";
-  EXPECT_EQ(stuck, 0) << "of " << scenes << " corner scenes";
+  EXPECT_GT(switching_back, scenes / 10) << "the scenes must hold the corners where that happens";
+  EXPECT_EQ(latched, 0) << "of " << scenes << " corner scenes";
+}
+
+TEST(PurePursuit, KeptClearOfACornerObstacleItGetsRoundWhereThePathIsClear) {
+  std::mt19937 rng(2);
+  int stuck = 0;
+  const int scenes = 200;
+  for (int i = 0; i < scenes; ++i) stuck += !getsRound(clearCornerScene(rng), PurePursuitOptions().close_tracking_poses);
+  EXPECT_EQ(stuck, 0) << "of " << scenes << " corner scenes whose path keeps the padded base off the block";
+}
+
+TEST(PurePursuit, KeptClearOfACornerObstacleEveryCommandItDrivesIsClear) {
+  // The close command was driven whether it was clear or not: in explore runs the base
+  // followed such commands into door leaves. Only turns on the spot may be left (they
+  // are always clear for a round base). Where the path itself comes closer to the block
+  // than the padded base may, the base stands before it (the follower's watchdog then
+  // reports the path blocked); where it does not, the base gets round.
+  std::mt19937 rng(3);
+  int unclear = 0, stood = 0;
+  const int scenes = 200;
+  for (int i = 0; i < scenes; ++i) {
+    const CornerRun run = driveCorner(cornerScene(rng), PurePursuitOptions().close_tracking_poses);
+    unclear += run.unclear_commands;
+    stood += !run.got_round;
+  }
+  EXPECT_EQ(unclear, 0) << "commands driven that motionIsClear refused, in " << scenes << " corner scenes";
+  EXPECT_GT(stood, scenes / 2) << "most of these paths pass the block closer than the padded base may";
 }
 
 TEST(PurePursuit, RejectsBadOptions) {

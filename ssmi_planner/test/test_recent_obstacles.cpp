@@ -143,7 +143,7 @@ TEST(RecentObstacles, ATableEdgeTheGridLostStopsTheBase) {
   grid.cells.assign(400, OccupancyGrid2D::kFree);
   const PlanarPose base{1.0, 2.0, 0.0};  // facing the table's edge at x = 2.0
   const double footprint = 0.3;
-  ASSERT_TRUE(motionIsClear(grid, footprint, base, 0.5, 0.0, 1.6));  // to x = 1.8: into the table
+  ASSERT_TRUE(motionIsClear(grid, footprint, 0.0, base, 0.5, 0.0, 1.6));  // to x = 1.8: into the table
 
   RecentObstacles layer;
   std::vector<Eigen::Vector3d> edge;
@@ -151,8 +151,8 @@ TEST(RecentObstacles, ATableEdgeTheGridLostStopsTheBase) {
   layer.insert(edge, Eigen::Vector3d(1.1, 2.0, 0.5), 0.0, 1.0);
   layer.insert(edge, Eigen::Vector3d(1.1, 2.0, 0.5), 0.0, 1.1);
   const OccupancyGrid2D checked = RobotTrail::withObstacles(grid, layer.obstacles());
-  EXPECT_FALSE(motionIsClear(checked, footprint, base, 0.5, 0.0, 1.6));
-  EXPECT_TRUE(motionIsClear(checked, footprint, base, 0.5, 0.0, 0.8));  // to x = 1.4: 0.6 m short of it
+  EXPECT_FALSE(motionIsClear(checked, footprint, 0.0, base, 0.5, 0.0, 1.6));
+  EXPECT_TRUE(motionIsClear(checked, footprint, 0.0, base, 0.5, 0.0, 0.8));  // to x = 1.4: 0.6 m short of it
 }
 
 }  // namespace

@@ -40,7 +40,8 @@ class GridPathPlanner {
   /// must be a free cell. A robot standing inside the inflation (it brushed a wall, or
   /// noise put a voxel next to it) may leave it: from a cell that is not traversable
   /// the path may step into free cells that are not traversable either, at
-  /// kEscapeCostFactor times the cost, until it reaches a traversable or tight cell; it
+  /// kEscapeCostFactor times the cost, never closer to an occupied cell than the cell it
+  /// steps from (clearance()), until it reaches a traversable or tight cell; it
   /// never enters the inflation from a traversable or tight cell. Tight cells cost
   /// kSqueezeCostFactor times their length.
   std::vector<Eigen::Vector2i> plan(const Eigen::Vector2i& start, const Eigen::Vector2i& goal) const;
@@ -54,16 +55,22 @@ class GridPathPlanner {
   /// Whether the robot standing at `cell` would touch an occupied cell (within its
   /// squeeze_radius of one, or robot_radius without squeezing); false outside the grid.
   bool nearObstacle(const Eigen::Vector2i& cell) const;
+  /// [m] from the cell's centre to the nearest occupied cell's centre; 0 outside the grid.
+  double clearance(const Eigen::Vector2i& cell) const;
+  /// The grid it plans on.
+  const OccupancyGrid2D& grid() const { return grid_; }
   /// Path length [m] along cell centres (the geometric length, without clearance costs).
   double length(const std::vector<Eigen::Vector2i>& path) const;
 
  private:
   const OccupancyGrid2D& grid_;
-  std::vector<uint8_t> clear_;  ///< per cell: free with enough clearance
-  std::vector<uint8_t> tight_;  ///< per cell: free, enterable only by squeezing
-  std::vector<uint8_t> near_;   ///< per cell: within the hard radius of an occupied cell
-  std::vector<float> penalty_;  ///< per cell: the clearance cost factor - 1 (GridPathOptions)
+  std::vector<uint8_t> clear_;   ///< per cell: free with enough clearance
+  std::vector<uint8_t> tight_;   ///< per cell: free, enterable only by squeezing
+  std::vector<uint8_t> near_;    ///< per cell: within the hard radius of an occupied cell
+  std::vector<float> penalty_;   ///< per cell: the clearance cost factor - 1 (GridPathOptions)
+  std::vector<float> distance_;  ///< per cell: to the nearest occupied cell's centre, in cells
 
+  float distanceInCells(const Eigen::Vector2i& cell) const;  ///< distance_ of a cell inside the grid
   /// Whether a path may step from `from` to its neighbour `to` (see plan()).
   bool mayStep(const Eigen::Vector2i& from, const Eigen::Vector2i& to) const;
 };

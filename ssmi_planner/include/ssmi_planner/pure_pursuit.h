@@ -66,7 +66,11 @@ class PurePursuit {
   /// spot towards the path, which brings the lookahead's target off the heading, so its
   /// command becomes a turn on the spot the other way, which is always clear, and then
   /// its arc again, which is not: the robot turned back and forth in place, in team runs
-  /// for up to 30 s, until its planner gave up on the row.
+  /// for up to 30 s, until its planner gave up on the row. A close command that is not
+  /// clear either is driven at half or a quarter of its speed with the same turn rate, or
+  /// as a turn on the spot, whichever `clear` accepts first (in explore runs the base
+  /// drove close commands that were not clear into door leaves); where nothing but
+  /// standing is left, the follower's watchdog ends the stand-off.
   PurePursuitCommand stepKeepingClear(const PlanarPose& robot,
                                       const std::function<bool(const PurePursuitCommand&)>& clear,
                                       double close_lookahead);

@@ -29,6 +29,7 @@
 #include "semantic_octomap/ros/reason_throttle.h"
 #include "ssmi_planner/grid_path_planner.h"
 #include "ssmi_planner/motion_check.h"
+#include "ssmi_planner/path_blockage.h"
 #include "ssmi_planner/planar_pose.h"
 #include "ssmi_planner/progress_watchdog.h"
 #include "ssmi_planner/pure_pursuit.h"
@@ -43,11 +44,13 @@ namespace roam {
 constexpr size_t kMaxRejoinTries = 12;
 /// [m] driving forward, the robot must get this far within ~stall_timeout.
 constexpr double kStallDistance = 0.05;
-/// The newest contacts (stalls against unmapped obstacles) that are remembered.
+/// The newest contacts (stalls against unmapped obstacles, obstacles a standing base could
+/// not pass) that are remembered.
 constexpr size_t kMaxContacts = 300;
 /// [m] a contact marks three points across the heading, this far to either side.
 constexpr double kContactHalfWidth = 0.15;
-/// After a stall the robot backs off at kBackOffSpeed [m/s] for kBackOffSeconds [s].
+/// After a stall the robot backs off at kBackOffSpeed [m/s] for kBackOffSeconds [s], as long
+/// as the way back is clear.
 constexpr double kBackOffSpeed = 0.15;
 constexpr double kBackOffSeconds = 1.5;
 
@@ -229,9 +232,12 @@ class PathFollowerNodelet : public nodelet::Nodelet {
     if (!paused_) remaining_ = 0.0;
     const bool following = !paused_ && state_ == roam::FollowerStatus::FOLLOWING;
     if (following && !backing_off_until_.isZero()) {
-      if (ros::WallTime::now() < backing_off_until_) {
+      // Backing off is checked as every command is: what lies behind the base counts too.
+      PurePursuitCommand back;
+      back.linear = -kBackOffSpeed;
+      if (ros::WallTime::now() < backing_off_until_ && pose && clearAhead(*pose, back)) {
         geometry_msgs::Twist twist;
-        twist.linear.x = -kBackOffSpeed;
+        twist.linear.x = back.linear;
         cmd_pub_.publish(twist);
       } else {
         backing_off_until_ = ros::WallTime();
@@ -252,11 +258,14 @@ class PathFollowerNodelet : public nodelet::Nodelet {
           stop();
           NODELET_DEBUG("goal reached");
         } else if (notGettingAnywhere(*pose)) {
+          // Standing still counts too: the clear commands leave the base standing where the
+          // path comes closer to an obstacle than the footprint may.
           state_ = roam::FollowerStatus::BLOCKED;
           stop();
           NODELET_WARN("no progress along the path: the robot stayed within %.2f m for %.1f s (turning back and forth "
-                       "in front of an obstacle?); stopped, the path is blocked",
+                       "or standing in front of an obstacle?); stopped, the path is blocked",
                        oscillation_watch_->distance(), oscillation_watch_->timeout());
+          reportObstaclesNear(*pose);
         } else if (stalled(*pose, command)) {
           // A bumper would have said so: an obstacle the map does not show lies just ahead
           // (a thin door leaf seen edge-on). Remember it, back off, and let the planner
@@ -264,10 +273,8 @@ class PathFollowerNodelet : public nodelet::Nodelet {
           stop();
           const Eigen::Vector2d heading(std::cos(pose->yaw), std::sin(pose->yaw));
           const Eigen::Vector2d side(-heading.y(), heading.x());
-          for (double s : {-kContactHalfWidth, 0.0, kContactHalfWidth}) {
-            if (contacts_.size() >= kMaxContacts) contacts_.erase(contacts_.begin());
-            contacts_.push_back(pose->position() + (footprint_radius_ + 0.5 * grid_.resolution) * heading + s * side);
-          }
+          for (double s : {-kContactHalfWidth, 0.0, kContactHalfWidth})
+            addContact(pose->position() + (footprint_radius_ + 0.5 * grid_.resolution) * heading + s * side);
           updateCheckedGrid();
           NODELET_WARN("the robot does not move although driven for %.1f s: an obstacle the map does not show at "
                        "(%.2f, %.2f); backing off, the path is blocked",
@@ -299,33 +306,70 @@ class PathFollowerNodelet : public nodelet::Nodelet {
     status_pub_.publish(status);
   }
 
+  /// The obstacles that keep the base from driving on, as contacts: the occupied cells of
+  /// the follower's grid within its padded footprint (and a cell) of `point`, where it
+  /// stands or where its path is blocked. What the follower sees there (its obstacle
+  /// layer) the planner's map may not hold, and its next path led past it again (an
+  /// explore run stood 80 s at 0.33 m from such cells, every new path passing closer
+  /// than the footprint may).
+  void reportObstaclesNear(const PlanarPose& point) {
+    if (!checked_grid_) return;
+    const double reach = footprint_radius_ + footprint_padding_ + checked_grid_->resolution;
+    bool added = false;
+    for (const Eigen::Vector2d& cell : occupiedCellsWithin(*checked_grid_, point.x, point.y, reach)) {
+      const bool known = std::any_of(contacts_.begin(), contacts_.end(),
+                                     [&](const Eigen::Vector2d& c) { return (c - cell).norm() < 1e-6; });
+      if (known) continue;
+      addContact(cell);
+      added = true;
+    }
+    if (added) updateCheckedGrid();
+  }
+
+  void addContact(const Eigen::Vector2d& point) {
+    if (contacts_.size() >= kMaxContacts) contacts_.erase(contacts_.begin());
+    contacts_.push_back(point);
+  }
+
   void updateCheckedGrid() {
     std::vector<Eigen::Vector2d> obstacles = recent_obstacles_.obstacles();
     obstacles.insert(obstacles.end(), contacts_.begin(), contacts_.end());
     checked_grid_ = std::make_unique<OccupancyGrid2D>(RobotTrail::withObstacles(trail_.applyTo(grid_), obstacles));
   }
 
-  /// Checks the path ahead against the newest grid (and the contacts); re-plans to the
-  /// path's end around what blocks it, or stops and reports BLOCKED when no way is left.
+  /// Checks the path ahead against the newest grid (and the contacts) with
+  /// firstBlockedPose; re-plans around what blocks it (detourFrom), or stops, reports
+  /// BLOCKED and adds the obstacles there to the contacts when no way is left.
   void avoidNewObstacles(const PlanarPose& robot) {
     if (!checked_grid_ || !backing_off_until_.isZero()) return;
+    const GridPathPlanner planner(*checked_grid_, grid_options_);
+    const std::optional<size_t> blocked = firstBlockedPose(planner, pursuit_.path(), pursuit_.progress(), robot,
+                                                           grid_options_.robot_radius, check_distance_);
+    if (!blocked) return;
+    const PlanarPose where = pursuit_.path()[*blocked];
+    if (!detourFrom(robot, *blocked)) {
+      state_ = roam::FollowerStatus::BLOCKED;
+      stop();
+      NODELET_WARN("the path is blocked by a newly mapped obstacle at (%.2f, %.2f) and no way around it exists: "
+                   "stopped",
+                   where.x, where.y);
+      reportObstaclesNear(where);
+      return;
+    }
+    NODELET_INFO("re-planned around a newly mapped obstacle (%u on this path)", replans_);
+  }
+
+  /// Replaces the path ahead by A* on the checked grid from `robot` around what blocks
+  /// it (the pose `blocked`), to the farthest pose of the path the robot can still reach
+  /// (the goal itself may have become unreachable while the rest of the way is fine).
+  /// Where that pose lies before the block, the path ends there: kept, its blocked tail
+  /// made every cloud re-plan the same detour (in explore runs up to 45 times on one path,
+  /// the base standing meanwhile). False when no pose ahead is reachable.
+  bool detourFrom(const PlanarPose& robot, size_t blocked) {
+    if (!checked_grid_) return false;
     const OccupancyGrid2D& grid = *checked_grid_;
     const GridPathPlanner planner(grid, grid_options_);
     const std::vector<PlanarPose>& path = pursuit_.path();
-    double ahead = 0.0;
-    bool blocked = false, clear_yet = false;
-    for (size_t i = pursuit_.progress(); i < path.size() && ahead <= check_distance_ && !blocked; ++i) {
-      if (i > pursuit_.progress()) ahead += std::hypot(path[i].x - path[i - 1].x, path[i].y - path[i - 1].y);
-      int cx, cy;
-      const bool near = grid.cellOf(path[i].x, path[i].y, cx, cy) && planner.nearObstacle({cx, cy});
-      // The way out of the inflation the robot stands in does not count (a base that
-      // brushed a wall must leave); only obstacles after the path is in the clear do.
-      clear_yet |= !near && std::hypot(path[i].x - robot.x, path[i].y - robot.y) > grid_options_.robot_radius;
-      blocked = near && clear_yet;
-    }
-    if (!blocked) return;
-    // Around the obstacle to the farthest pose of the path the robot can still reach
-    // (the goal itself may have become unreachable while the rest of the way is fine).
     int sx, sy;
     std::vector<Eigen::Vector2i> cells;
     size_t rejoin = 0;
@@ -339,28 +383,24 @@ class PathFollowerNodelet : public nodelet::Nodelet {
           cells = planner.plan({sx, sy}, {gx, gy});
       }
     }
-    if (cells.empty()) {
-      state_ = roam::FollowerStatus::BLOCKED;
-      stop();
-      NODELET_WARN("the path is blocked by a newly mapped obstacle and no way around it exists: stopped");
-      return;
-    }
+    const bool around = rejoin > blocked;
+    if (cells.empty() || (!around && cells.size() < 2)) return false;
     std::vector<PlanarPose> detour;
     detour.push_back(robot);
     for (size_t i = 1; i < cells.size(); ++i) {
       const Eigen::Vector2d c = cellCentre(grid, cells[i]), previous = cellCentre(grid, cells[i - 1]);
       detour.push_back({c.x(), c.y(), std::atan2(c.y() - previous.y(), c.x() - previous.x())});
     }
-    detour.insert(detour.end(), path.begin() + static_cast<std::ptrdiff_t>(rejoin) + 1, path.end());
+    if (around) detour.insert(detour.end(), path.begin() + static_cast<std::ptrdiff_t>(rejoin) + 1, path.end());
     pursuit_.setPath(std::move(detour));
     ++replans_;
-    NODELET_INFO("re-planned around a newly mapped obstacle (%u on this path)", replans_);
+    return true;
   }
 
   /// Whether the command keeps the footprint, padded by ~footprint_padding, clear of the
   /// obstacles in the newest grid for ~safety_horizon seconds.
   bool clearAhead(const PlanarPose& pose, const PurePursuitCommand& command) const {
-    return !checked_grid_ || motionIsClear(*checked_grid_, footprint_radius_ + footprint_padding_, pose, command.linear,
+    return !checked_grid_ || motionIsClear(*checked_grid_, footprint_radius_, footprint_padding_, pose, command.linear,
                                            command.angular, safety_horizon_);
   }
 
@@ -409,7 +449,7 @@ class PathFollowerNodelet : public nodelet::Nodelet {
   uint32_t replans_ = 0;
   double travelled_ = 0.0;
   std::optional<PlanarPose> pose_;
-  std::vector<Eigen::Vector2d> contacts_;  ///< where the base stalled against unmapped obstacles
+  std::vector<Eigen::Vector2d> contacts_;  ///< where the base stalled or stood off (reportObstaclesNear)
   ProgressWatchdog stall_watch_{kStallDistance, stall_timeout_};  ///< forward commands that do not move the base
   /// A path followed without getting anywhere (~oscillation_distance in ~oscillation_timeout; unset: off).
   std::optional<ProgressWatchdog> oscillation_watch_;
