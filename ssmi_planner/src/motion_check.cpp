@@ -7,6 +7,12 @@ namespace roam {
 
 namespace {
 
+/// Distance from (x, y) to the square [x0, x0 + r] x [y0, y0 + r] of cell (i, j).
+double distanceToCell(const OccupancyGrid2D& grid, int i, int j, double x, double y) {
+  const double r = grid.resolution, x0 = grid.origin_x + i * r, y0 = grid.origin_y + j * r;
+  return std::hypot(std::max({x0 - x, 0.0, x - (x0 + r)}), std::max({y0 - y, 0.0, y - (y0 + r)}));
+}
+
 /// Calls visit(distance, centre) for every occupied cell of `grid` whose square lies within
 /// max_distance of (x, y).
 template <class Visit>
@@ -19,11 +25,9 @@ void forEachOccupiedWithin(const OccupancyGrid2D& grid, double x, double y, doub
   for (int j = std::max(0, cy - reach); j <= std::min(grid.height - 1, cy + reach); ++j)
     for (int i = std::max(0, cx - reach); i <= std::min(grid.width - 1, cx + reach); ++i) {
       if (grid.at(i, j) != OccupancyGrid2D::kOccupied) continue;
-      // Distance to the cell's square [x0, x0 + r] x [y0, y0 + r].
-      const double x0 = grid.origin_x + i * r, y0 = grid.origin_y + j * r;
-      const double dx = std::max({x0 - x, 0.0, x - (x0 + r)}), dy = std::max({y0 - y, 0.0, y - (y0 + r)});
-      const double d = std::hypot(dx, dy);
-      if (d <= max_distance) visit(d, Eigen::Vector2d(x0 + 0.5 * r, y0 + 0.5 * r));
+      const double d = distanceToCell(grid, i, j, x, y);
+      if (d <= max_distance)
+        visit(d, Eigen::Vector2d(grid.origin_x + (i + 0.5) * r, grid.origin_y + (j + 0.5) * r));
     }
 }
 
@@ -55,9 +59,7 @@ double signedDistanceToOccupied(const OccupancyGrid2D& grid, double x, double y,
     for (int i = cx - reach; i <= cx + reach; ++i) {
       const bool inside = i >= 0 && j >= 0 && i < grid.width && j < grid.height;
       if (inside && grid.at(i, j) == OccupancyGrid2D::kOccupied) continue;
-      const double x0 = grid.origin_x + i * r, y0 = grid.origin_y + j * r;
-      const double dx = std::max({x0 - x, 0.0, x - (x0 + r)}), dy = std::max({y0 - y, 0.0, y - (y0 + r)});
-      best = std::min(best, std::hypot(dx, dy));
+      best = std::min(best, distanceToCell(grid, i, j, x, y));
     }
   return -best;
 }

@@ -347,7 +347,7 @@ class PathFollowerNodelet : public nodelet::Nodelet {
                                                            grid_options_.robot_radius, check_distance_);
     if (!blocked) return;
     const PlanarPose where = pursuit_.path()[*blocked];
-    if (!detourFrom(robot, *blocked)) {
+    if (!detourFrom(planner, robot, *blocked)) {
       state_ = roam::FollowerStatus::BLOCKED;
       stop();
       NODELET_WARN("the path is blocked by a newly mapped obstacle at (%.2f, %.2f) and no way around it exists: "
@@ -364,11 +364,10 @@ class PathFollowerNodelet : public nodelet::Nodelet {
   /// (the goal itself may have become unreachable while the rest of the way is fine).
   /// Where that pose lies before the block, the path ends there: kept, its blocked tail
   /// made every cloud re-plan the same detour (in explore runs up to 45 times on one path,
-  /// the base standing meanwhile). False when no pose ahead is reachable.
-  bool detourFrom(const PlanarPose& robot, size_t blocked) {
-    if (!checked_grid_) return false;
-    const OccupancyGrid2D& grid = *checked_grid_;
-    const GridPathPlanner planner(grid, grid_options_);
+  /// the base standing meanwhile). False when no pose ahead is reachable. `planner` plans
+  /// on the checked grid.
+  bool detourFrom(const GridPathPlanner& planner, const PlanarPose& robot, size_t blocked) {
+    const OccupancyGrid2D& grid = planner.grid();
     const std::vector<PlanarPose>& path = pursuit_.path();
     int sx, sy;
     std::vector<Eigen::Vector2i> cells;
