@@ -16,6 +16,7 @@ add_library(roam_ssmi_planner
   src/path_blockage.cpp
   src/recent_obstacles.cpp
   src/progress_watchdog.cpp
+  src/follower_contacts.cpp
 )
 target_include_directories(roam_ssmi_planner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 find_package(Eigen3 REQUIRED)
@@ -37,8 +38,10 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_path_blockage test/test_path_blockage.cpp)
   catkin_add_gtest(test_recent_obstacles test/test_recent_obstacles.cpp)
   catkin_add_gtest(test_progress_watchdog test/test_progress_watchdog.cpp)
+  catkin_add_gtest(test_follower_contacts test/test_follower_contacts.cpp)
   foreach(t test_semantic_information test_trajectory_information test_exploration test_exploration_supervisor
-            test_pure_pursuit test_motion_check test_path_blockage test_recent_obstacles test_progress_watchdog)
+            test_pure_pursuit test_motion_check test_path_blockage test_recent_obstacles test_progress_watchdog
+            test_follower_contacts)
     target_link_libraries(${t} roam_ssmi_planner GTest::gtest_main)
   endforeach()
 endif()

@@ -27,6 +27,7 @@
 #include "semantic_octomap/ros/input_diagnostics.h"
 #include "semantic_octomap/ros/param_checks.h"
 #include "semantic_octomap/ros/reason_throttle.h"
+#include "ssmi_planner/follower_contacts.h"
 #include "ssmi_planner/grid_path_planner.h"
 #include "ssmi_planner/motion_check.h"
 #include "ssmi_planner/path_blockage.h"
@@ -45,7 +46,7 @@ constexpr size_t kMaxRejoinTries = 12;
 /// [m] driving forward, the robot must get this far within ~stall_timeout.
 constexpr double kStallDistance = 0.05;
 /// The newest contacts (stalls against unmapped obstacles, obstacles a standing base could
-/// not pass) that are remembered.
+/// not pass) that are remembered (FollowerContacts).
 constexpr size_t kMaxContacts = 300;
 /// [m] a contact marks three points across the heading, this far to either side.
 constexpr double kContactHalfWidth = 0.15;
@@ -165,6 +166,7 @@ class PathFollowerNodelet : public nodelet::Nodelet {
     }
     diagnostics_->accepted("projected_map");
     recent_obstacles_.expire(ros::Time::now().toSec());
+    contacts_.expire(ros::Time::now().toSec());
     updateCheckedGrid();
     if (state_ == roam::FollowerStatus::FOLLOWING && !pursuit_.turningOnTheSpot() && pose_) avoidNewObstacles(*pose_);
   }
@@ -273,12 +275,12 @@ class PathFollowerNodelet : public nodelet::Nodelet {
           stop();
           const Eigen::Vector2d heading(std::cos(pose->yaw), std::sin(pose->yaw));
           const Eigen::Vector2d side(-heading.y(), heading.x());
-          for (double s : {-kContactHalfWidth, 0.0, kContactHalfWidth})
-            addContact(pose->position() + (footprint_radius_ + 0.5 * grid_.resolution) * heading + s * side);
+          const Eigen::Vector2d ahead = pose->position() + (footprint_radius_ + 0.5 * grid_.resolution) * heading;
+          for (double s : {-kContactHalfWidth, 0.0, kContactHalfWidth}) contacts_.addPermanent(ahead + s * side);
           updateCheckedGrid();
           NODELET_WARN("the robot does not move although driven for %.1f s: an obstacle the map does not show at "
                        "(%.2f, %.2f); backing off, the path is blocked",
-                       stall_timeout_, contacts_[contacts_.size() - 2].x(), contacts_[contacts_.size() - 2].y());
+                       stall_timeout_, ahead.x(), ahead.y());
           backing_off_until_ = ros::WallTime::now() + ros::WallDuration(kBackOffSeconds);
         } else {
           geometry_msgs::Twist twist;
@@ -297,7 +299,7 @@ class PathFollowerNodelet : public nodelet::Nodelet {
     status.remaining_m = remaining_;
     status.travelled_m = travelled_;
     status.replans = replans_;
-    for (const Eigen::Vector2d& c : contacts_) {
+    for (const Eigen::Vector2d& c : contacts_.points()) {
       geometry_msgs::Point p;
       p.x = c.x();
       p.y = c.y();
@@ -306,34 +308,27 @@ class PathFollowerNodelet : public nodelet::Nodelet {
     status_pub_.publish(status);
   }
 
-  /// The obstacles that keep the base from driving on, as contacts: the occupied cells of
-  /// the follower's grid within its padded footprint (and a cell) of `point`, where it
-  /// stands or where its path is blocked. What the follower sees there (its obstacle
-  /// layer) the planner's map may not hold, and its next path led past it again (an
-  /// explore run stood 80 s at 0.33 m from such cells, every new path passing closer
-  /// than the footprint may).
+  /// The obstacles that keep the base from driving on, as temporary contacts: the occupied
+  /// cells of the follower's grid within its padded footprint (and a cell) of `point`,
+  /// where it stands or where its path is blocked. What the follower sees there (its
+  /// obstacle layer) the planner's map may not hold, and its next path led past it again
+  /// (an explore run stood 80 s at 0.33 m from such cells, every new path passing closer
+  /// than the footprint may). They are forgotten after the obstacle layer's lifetime: the
+  /// map and the layer report them again while they are there.
   void reportObstaclesNear(const PlanarPose& point) {
     if (!checked_grid_) return;
     const double reach = footprint_radius_ + footprint_padding_ + checked_grid_->resolution;
+    const double now = ros::Time::now().toSec(), lifetime = recent_obstacles_.options().lifetime;
     bool added = false;
-    for (const Eigen::Vector2d& cell : occupiedCellsWithin(*checked_grid_, point.x, point.y, reach)) {
-      const bool known = std::any_of(contacts_.begin(), contacts_.end(),
-                                     [&](const Eigen::Vector2d& c) { return (c - cell).norm() < 1e-6; });
-      if (known) continue;
-      addContact(cell);
-      added = true;
-    }
+    for (const Eigen::Vector2d& cell : occupiedCellsWithin(*checked_grid_, point.x, point.y, reach))
+      added = contacts_.addTemporary(cell, now, lifetime) || added;
     if (added) updateCheckedGrid();
-  }
-
-  void addContact(const Eigen::Vector2d& point) {
-    if (contacts_.size() >= kMaxContacts) contacts_.erase(contacts_.begin());
-    contacts_.push_back(point);
   }
 
   void updateCheckedGrid() {
     std::vector<Eigen::Vector2d> obstacles = recent_obstacles_.obstacles();
-    obstacles.insert(obstacles.end(), contacts_.begin(), contacts_.end());
+    const std::vector<Eigen::Vector2d> contacts = contacts_.points();
+    obstacles.insert(obstacles.end(), contacts.begin(), contacts.end());
     checked_grid_ = std::make_unique<OccupancyGrid2D>(RobotTrail::withObstacles(trail_.applyTo(grid_), obstacles));
   }
 
@@ -448,7 +443,7 @@ class PathFollowerNodelet : public nodelet::Nodelet {
   uint32_t replans_ = 0;
   double travelled_ = 0.0;
   std::optional<PlanarPose> pose_;
-  std::vector<Eigen::Vector2d> contacts_;  ///< where the base stalled or stood off (reportObstaclesNear)
+  FollowerContacts contacts_{kMaxContacts};  ///< where the base stalled or stood off (reportObstaclesNear)
   ProgressWatchdog stall_watch_{kStallDistance, stall_timeout_};  ///< forward commands that do not move the base
   /// A path followed without getting anywhere (~oscillation_distance in ~oscillation_timeout; unset: off).
   std::optional<ProgressWatchdog> oscillation_watch_;
