@@ -11,6 +11,7 @@ map_local_step: evidence        # "evidence" (the team map a central computer wo
 map_consensus_step: 1.0         # eps_m (Table 6.1: 0.1; README, roam_consensus)
 map_gradient_step: 1.0          # alpha_m^(k) = this / (k + 1), gradient only
 map_min_change: 0.01            # a leaf is re-sent once a class log-odds moved by more than this
+map_log_odds_step: 0.0078125    # log-odds go out as multiples of this (1/128; 0: f32), at most map_min_change
 map_full_period: 0              # 0: a map message is full only for a (re)connecting subscriber or a neighbour
                                 # that asks (it missed a delta); N: also every Nth
 map_publish_period: 5.0         # [s] t_m^pub = t_m^int: a round, on the robots' synchronised clocks; its maps

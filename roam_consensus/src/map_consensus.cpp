@@ -32,6 +32,8 @@ void MapConsensusOptions::validate() const {
   if (!(consensus_step >= 0.0 && consensus_step <= 1.0))
     throw std::invalid_argument("MapConsensusOptions: consensus_step (eps_m) must be in [0, 1]");
   if (!(gradient_step >= 0.0)) throw std::invalid_argument("MapConsensusOptions: gradient_step must not be negative");
+  if (!(log_odds_step >= 0.0f && log_odds_step <= 1.0f))
+    throw std::invalid_argument("MapConsensusOptions: log_odds_step must be in [0, 1]");
 }
 
 MapConsensus::MapConsensus(const MapConsensusOptions& options, const SemanticOcTreeOptions& map,
@@ -94,6 +96,9 @@ MapIntegration MapConsensus::integrate(const SemanticOcTree& own, const Semantic
   auto team_value = [&](float state, int k) {
     return std::clamp(offset * prior_[k] + team_scale * state, clamp_min_, clamp_max_);
   };
+  // Two messages of states that differ by less than this may still differ by a step
+  // of the messages' log-odds (options().log_odds_step): not a disagreement to correct.
+  const double rounding = 1.5 * options_.log_odds_step;
   std::vector<double> phi(n, 0.0), gradient(K), sigma(K);
   std::vector<float> mine(K), mine_team(K), value(K), exchanged(K);
   std::vector<double> step(K);
@@ -122,7 +127,7 @@ MapIntegration MapConsensus::integrate(const SemanticOcTree& own, const Semantic
       for (int k = 0; k < K; ++k) {
         const float t = theirs ? (evidence ? theirs[k] - prior_[k] : theirs[k]) : (evidence ? 0.0f : prior_[k]);
         const double d = static_cast<double>(t) - mine[k];
-        step[k] += eps * weights[j] * d;
+        if (std::fabs(d) > rounding) step[k] += eps * weights[j] * d;
         const double team_d = static_cast<double>(team_value(t, k)) - mine_team[k];
         squared += team_d * team_d;
       }

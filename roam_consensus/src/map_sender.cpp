@@ -4,10 +4,17 @@
 
 namespace roam {
 
+void MapSenderOptions::validate() const {
+  if (full_period < 0) throw std::invalid_argument("MapSender: full_period must not be negative");
+  if (!(delta.min_change >= 0.0f)) throw std::invalid_argument("MapSender: min_change must not be negative");
+  encode.validate();
+  if (encode.log_odds_step > 0.0f && !(encode.log_odds_step <= delta.min_change))
+    throw std::invalid_argument("MapSender: a log_odds_step above min_change would re-send every leaf in every delta");
+}
+
 MapSender::MapSender(const SemanticOcTreeOptions& map, const MapSenderOptions& options)
     : options_(options), reference_(map) {
-  if (options.full_period < 0) throw std::invalid_argument("MapSender: full_period must not be negative");
-  if (!(options.delta.min_change >= 0.0f)) throw std::invalid_argument("MapSender: min_change must not be negative");
+  options.validate();
 }
 
 MapMessage MapSender::encode(const SemanticOcTree& map) {

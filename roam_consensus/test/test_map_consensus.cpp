@@ -63,8 +63,46 @@ struct Team {
   }
 };
 
+/// A team whose maps go through the real link: MapSender deltas into NeighbourMapBuffers.
+struct LinkedTeam {
+  Team team;
+  std::vector<std::unique_ptr<MapSender>> senders;
+  std::vector<std::unique_ptr<NeighbourMapBuffer>> buffers;
+
+  LinkedTeam(const CommunicationGraph& g, const MapConsensusOptions& options, int stored = 3)
+      : team(g, options, stored) {
+    for (int i = 0; i < g.size(); ++i) {
+      senders.push_back(std::make_unique<MapSender>(team.map_options));
+      buffers.push_back(std::make_unique<NeighbourMapBuffer>(team.map_options));
+    }
+  }
+  /// Every robot sends its exchanged map of `round`; returns the largest message's size.
+  size_t send(int round) {
+    size_t largest = 0;
+    for (int i = 0; i < team.graph.size(); ++i) {
+      team.consensus[i].exchangedMap(*team.own[i], *team.exchanged[i]);
+      const MapMessage m = senders[i]->encode(*team.exchanged[i]);
+      largest = std::max(largest, m.payload.size());
+      for (int j : team.graph.neighbours(i)) buffers[j]->receive(i, m.version, round, m.payload.data(), m.payload.size());
+    }
+    return largest;
+  }
+  /// Every robot integrates its neighbours' maps of `round` with the one it sent.
+  void integrate(int round) {
+    for (int i = 0; i < team.graph.size(); ++i)
+      team.consensus[i].integrate(*team.own[i], senders[i]->receiversCopy(), buffers[i]->takeRound(round).maps);
+  }
+};
+
+/// Team::round() hands the exchanged maps over as they are, not through the codec:
+/// no log-odds step to leave out (MapConsensusOptions::log_odds_step).
+MapConsensusOptions exactMessages(MapConsensusOptions options = MapConsensusOptions()) {
+  options.log_odds_step = 0.0f;
+  return options;
+}
+
 TEST(MapConsensus, EvidenceOnALineOfThreeConvergesToTheCentralisedMap) {
-  Team team(CommunicationGraph::make(Topology::kLine, 3), MapConsensusOptions());
+  Team team(CommunicationGraph::make(Topology::kLine, 3), exactMessages());
   for (int i = 0; i < 3; ++i) team.observe(i, 2.0 * i, 0.0, 2.0 * i + 2.0, 2.0, 10 + i);  // disjoint
   const double initial_error = team.errorToCentral();
   EXPECT_GT(initial_error, 1.0);  // before any exchange each robot misses two thirds of the map
@@ -117,7 +155,7 @@ TEST(MapConsensus, EvidenceFollowsDataArrivingDuringConsensus) {
   // data stop, every team map converges to h_0 + the sum of all their evidence. K_s = K:
   // overlapping evidence can hold more than K_s distinct classes, which a K_s message
   // cannot carry.
-  Team team(CommunicationGraph::make(Topology::kRing, 4), MapConsensusOptions(), 5);
+  Team team(CommunicationGraph::make(Topology::kRing, 4), exactMessages(), 5);
   uint32_t seed = 50;
   for (int k = 0; k < 120; ++k) {
     if (k % 20 == 0)
@@ -214,31 +252,46 @@ TEST(MapConsensus, EvidenceStopsMovingWhereVoxelsHoldMoreClassesThanMessagesCarr
   // holds more than K_s = 3 of the 5 classes, and messages carry the 3 largest. Without
   // new data the robots' states must come to rest, so that their deltas (MapSender,
   // min_change 0.01) become empty, instead of moving every such voxel in every round.
-  Team team(CommunicationGraph::make(Topology::kFull, 3), MapConsensusOptions());
-  for (int i = 0; i < 3; ++i) team.observe(i, 0.0, 0.0, 3.0, 3.0, 90 + i);
-  std::vector<std::unique_ptr<MapSender>> senders;
-  std::vector<std::unique_ptr<NeighbourMapBuffer>> buffers;
-  for (int i = 0; i < 3; ++i) {
-    senders.push_back(std::make_unique<MapSender>(team.map_options));
-    buffers.push_back(std::make_unique<NeighbourMapBuffer>(team.map_options));
-  }
+  LinkedTeam linked(CommunicationGraph::make(Topology::kFull, 3), MapConsensusOptions());
+  for (int i = 0; i < 3; ++i) linked.team.observe(i, 0.0, 0.0, 3.0, 3.0, 90 + i);
   std::vector<size_t> largest;  // per round, the largest message of the three
   for (int round = 0; round < 30; ++round) {
-    largest.push_back(0);
-    for (int i = 0; i < 3; ++i) {
-      team.consensus[i].exchangedMap(*team.own[i], *team.exchanged[i]);
-      const MapMessage m = senders[i]->encode(*team.exchanged[i]);
-      largest.back() = std::max(largest.back(), m.payload.size());
-      for (int j : team.graph.neighbours(i)) buffers[j]->receive(i, m.version, round, m.payload.data(), m.payload.size());
-    }
-    for (int i = 0; i < 3; ++i)
-      team.consensus[i].integrate(*team.own[i], senders[i]->receiversCopy(), buffers[i]->takeRound(round).maps);
+    largest.push_back(linked.send(round));
+    linked.integrate(round);
   }
   std::string sizes;
   for (size_t b : largest) sizes += " " + std::to_string(b);
   RecordProperty("largest_message_per_round", sizes);
   const size_t empty_delta = 100;  // a header and no leaves
   for (int round = 10; round < 30; ++round) EXPECT_LT(largest[round], empty_delta) << "round " << round << ":" << sizes;
+}
+
+TEST(MapConsensus, RoundedMessagesComeToRestNearTheCentralisedMap) {
+  // The messages as roam/Consensus sends them (MapSender's defaults: log-odds to 1/128,
+  // min_change 0.01) and MapConsensus's defaults, K_s = K: the robots' deltas become
+  // empty once the data stop, and every team map ends within what the rounding and
+  // min_change leave out of h_0 + the sum of the evidence (|V| (1.5 step + min_change)).
+  LinkedTeam linked(CommunicationGraph::make(Topology::kFull, 3), MapConsensusOptions(), 5);
+  Team& team = linked.team;
+  uint32_t seed = 400;
+  std::vector<size_t> largest;
+  for (int round = 0; round < 40; ++round) {
+    largest.push_back(linked.send(round));
+    if (round < 15)
+      for (int i = 0; i < 3; ++i) team.observe(i, 1.0 * i + 0.2 * round, 0.0, 1.0 * i + 0.2 * round + 1.4, 1.4, seed++);
+    linked.integrate(round);
+  }
+  for (int round = 25; round < 40; ++round) EXPECT_LT(largest[round], 100u) << "round " << round;
+  const auto expected = summedEvidence(team);
+  const MapSenderOptions sending;
+  const double bound = 3 * (1.5 * MapConsensusOptions().log_odds_step + sending.delta.min_change);
+  for (int i = 0; i < 3; ++i) {
+    SemanticOcTree map(team.map_options);
+    team.consensus[i].teamMap(*team.own[i], map);
+    const double error = compareMaps(map, *expected).max_abs;
+    RecordProperty("error_robot" + std::to_string(i), std::to_string(error));
+    EXPECT_LE(error, bound) << "robot " << i;
+  }
 }
 
 TEST(MapConsensus, PhiIsTheDiscrepancyOfTheClampedTeamMaps) {
@@ -248,7 +301,7 @@ TEST(MapConsensus, PhiIsTheDiscrepancyOfTheClampedTeamMaps) {
   // robot 0 knows they move both. Brute force: A_01 sum |h^1 - h^0|^2 over teamMap()
   // before the step, which must be well below the unclamped |V|^2 A_01 sum |s^1 - s^0|^2
   // of the exchanged maps.
-  Team team(CommunicationGraph::make(Topology::kFull, 3), MapConsensusOptions(), 5);
+  Team team(CommunicationGraph::make(Topology::kFull, 3), exactMessages(), 5);
   for (int i = 0; i < 3; ++i)
     for (int repeat = 0; repeat < 3; ++repeat) team.observe(i, 0.0, 0.0, 2.0, 2.0, 30 + i);
   team.round();
@@ -281,9 +334,9 @@ TEST(MapConsensus, DefaultEvidenceIsExactWhereGradientAveragesTheRobotsMaps) {
   // The measurement behind the default local step (README): after the same rounds,
   // `evidence` holds the centralised map, `gradient` the robots' average (each voxel
   // known to one robot of three is pulled two thirds of the way back to h_0).
-  MapConsensusOptions gradient;
+  MapConsensusOptions gradient = exactMessages();
   gradient.local_step = MapLocalStep::kGradient;
-  Team evidence_team(CommunicationGraph::make(Topology::kFull, 3), MapConsensusOptions());
+  Team evidence_team(CommunicationGraph::make(Topology::kFull, 3), exactMessages());
   Team gradient_team(CommunicationGraph::make(Topology::kFull, 3), gradient);
   for (Team* t : {&evidence_team, &gradient_team})
     for (int i = 0; i < 3; ++i) t->observe(i, 2.0 * i, 0.0, 2.0 * i + 2.0, 2.0, 20 + i);
@@ -329,7 +382,7 @@ TEST(MapConsensus, GradientAgreesAndClimbsTowardsTheMeanOfTheRobotsLogOdds) {
   // mean of the own maps' log-odds. alpha_m = 1 / (k + 1) gets there slowly: the early
   // large steps move the robots' mean, and a class of probability sigma_k corrects by
   // about sigma_k alpha per step (measured: 0.51 after 100 rounds, 0.29 after 3000).
-  MapConsensusOptions options;
+  MapConsensusOptions options = exactMessages();
   options.local_step = MapLocalStep::kGradient;
   options.consensus_step = 0.1;  // Alg. 6 as printed, with Table 6.1's eps_m
   Team team(CommunicationGraph::make(Topology::kFull, 2), options, 5);  // K_s = K: the mean fits a message
@@ -405,6 +458,9 @@ TEST(MapConsensus, RefusesStrangersAndOtherMaps) {
   EXPECT_THROW(robot.teamMap(own, wrong), std::invalid_argument);
   MapConsensusOptions bad;
   bad.consensus_step = 1.5;
+  EXPECT_THROW(MapConsensus(bad, test_maps::mapOptions(), line, 0), std::invalid_argument);
+  bad.consensus_step = 1.0;
+  bad.log_odds_step = -0.01f;
   EXPECT_THROW(MapConsensus(bad, test_maps::mapOptions(), line, 0), std::invalid_argument);
   EXPECT_THROW(MapConsensus(MapConsensusOptions(), test_maps::mapOptions(), line, 3), std::invalid_argument);
   EXPECT_EQ(mapLocalStepFromString("gradient"), MapLocalStep::kGradient);

@@ -108,6 +108,7 @@ TEST(MapLink, DeltasKeepTheReceiversCopyWithinTheThreshold) {
   const SemanticOcTreeOptions o = test_maps::mapOptions();
   MapSenderOptions exact;
   exact.delta.min_change = 0.0f;
+  exact.encode.log_odds_step = 0.0f;
   MapSender sender(o), exact_sender(o, exact);
   NeighbourMapBuffer buffer(o), exact_buffer(o);
   SemanticOcTree map(o);
@@ -228,7 +229,8 @@ TEST(MapLink, AMissedDeltaWaitsForTheNextFullMap) {
   EXPECT_EQ(sender.version(), 5u);
   EXPECT_FALSE(again.delta);
   buffer.receive(1, again.version, 0, again.payload.data(), again.payload.size());
-  EXPECT_LE(compareMaps(*buffer.map(1), map).max_abs, 0.0);
+  // A full map: every log-odds to the nearest step.
+  EXPECT_LE(compareMaps(*buffer.map(1), map).max_abs, options.encode.log_odds_step / 2 + 1e-6);
 }
 
 TEST(MapLink, WithoutAPeriodOnlyTheFirstMapAndThoseAfterARestartAreFull) {
@@ -248,6 +250,11 @@ TEST(MapLink, WithoutAPeriodOnlyTheFirstMapAndThoseAfterARestartAreFull) {
   MapSenderOptions negative;
   negative.full_period = -1;
   EXPECT_THROW(MapSender(o, negative), std::invalid_argument);
+  MapSenderOptions coarse;
+  coarse.encode.log_odds_step = 0.05f;  // above min_change 0.01: every leaf in every delta
+  EXPECT_THROW(MapSender(o, coarse), std::invalid_argument);
+  coarse.delta.min_change = 0.05f;
+  EXPECT_NO_THROW(MapSender(o, coarse));
 }
 
 TEST(CompareMaps, UnknownSpaceIsThePrior) {

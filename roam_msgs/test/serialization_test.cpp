@@ -51,7 +51,7 @@ roam::SemanticOctomap makeMap(std::size_t payload_bytes) {
   m.map_version = 0x0123456789ABCDEFull;  // needs all 64 bits
   m.resolution = 0.2;
   m.num_stored_classes = 3;
-  m.codec = "roam_semantic_v1";
+  m.codec = "roam_semantic_v2";
   m.is_delta = true;
   m.uncompressed_size = 4000000000u;  // needs all 32 bits
   m.data.resize(payload_bytes);
@@ -84,7 +84,7 @@ TEST(SemanticOctomapMsg, RoundTripWithPayload) {
   EXPECT_EQ(got.map_version, 0x0123456789ABCDEFull);
   EXPECT_DOUBLE_EQ(got.resolution, 0.2);
   EXPECT_EQ(got.num_stored_classes, 3);
-  EXPECT_EQ(got.codec, "roam_semantic_v1");
+  EXPECT_EQ(got.codec, "roam_semantic_v2");
   EXPECT_TRUE(got.is_delta);
   EXPECT_EQ(got.uncompressed_size, 4000000000u);
 

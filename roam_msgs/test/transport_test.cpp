@@ -21,7 +21,7 @@ roam::SemanticOctomap makeMap() {
   m.map_version = 9;
   m.resolution = 0.2;
   m.num_stored_classes = 3;
-  m.codec = "roam_semantic_v1";
+  m.codec = "roam_semantic_v2";
   m.is_delta = false;
   m.data.resize(1 << 20);  // 1 MiB: several TCP segments
   for (std::size_t i = 0; i < m.data.size(); ++i) m.data[i] = static_cast<uint8_t>(i * 31 + 5);

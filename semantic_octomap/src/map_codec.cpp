@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "semantic_octomap/morton.h"
@@ -13,8 +14,11 @@ namespace {
 
 constexpr uint32_t kMagic = 0x4d4f5352;  // "RSOM"
 constexpr size_t kOuterHeaderBytes = 12;
-constexpr size_t kMinLeafBytes = 7 + 5 + 4;  // key + depth, colour + count, others
 constexpr unsigned kTreeDepth = 16;
+constexpr uint64_t kMortonEnd = uint64_t(1) << (3 * kTreeDepth);  // one past the last voxel
+
+/// Depth, gap, colour flag, count and `others` of a leaf without classes.
+size_t minLeafBytes(float step) { return 4 + (step > 0.0f ? 2 : 4); }
 
 [[noreturn]] void fail(const std::string& message) { throw std::runtime_error("MapCodec: " + message); }
 
@@ -36,35 +40,112 @@ octomap::OcTreeKey regionStart(const octomap::OcTreeKey& key, unsigned depth) {
 
 namespace {
 
-/// The body up to and including a zero leaf count; returns the count's offset.
-size_t beginBody(const SemanticOcTree& tree, std::vector<uint8_t>& body) {
+/// One leaf to write, its semantics as the receiver will read them (quantised()).
+struct OutLeaf {
+  uint64_t start;  ///< Morton code of its cube's first finest voxel
+  octomap::OcTreeKey key;
+  uint8_t depth;
+  bool colour_set;
+  Rgb colour;
+  SemanticLogOdds semantics;
+};
+
+constexpr int16_t kEmptyCode = std::numeric_limits<int16_t>::min();  // "others" = -inf
+constexpr int32_t kMaxCode = std::numeric_limits<int16_t>::max();
+
+int16_t quantise(float log_odds, float step) {
+  if (log_odds == SemanticLogOdds::kEmpty) return kEmptyCode;
+  const double q = std::nearbyint(static_cast<double>(log_odds) / step);
+  return static_cast<int16_t>(std::clamp<double>(q, -kMaxCode, kMaxCode));
+}
+
+}  // namespace
+
+SemanticLogOdds MapCodec::quantised(const SemanticLogOdds& s, float step) {
+  if (step <= 0.0f) return s;
+  ClassLogOdds entries[SemanticModel::kMaxStoredClasses];
+  int n = 0;
+  for (const ClassLogOdds& e : s) entries[n++] = {e.class_id, quantise(e.log_odds, step) * step};
+  const int16_t others = quantise(s.others(), step);
+  SemanticLogOdds out;
+  out.assign(entries, n, others == kEmptyCode ? SemanticLogOdds::kEmpty : others * step);
+  return out;
+}
+
+namespace {
+
+OutLeaf outLeaf(const octomap::OcTreeKey& key, unsigned depth, const SemanticOcTreeNode& node, float step) {
+  return {mortonCode(regionStart(key, depth)), key, static_cast<uint8_t>(depth), node.isColourSet(), node.colour(),
+          MapCodec::quantised(node.semantics(), step)};
+}
+
+void writeVarint(ByteWriter& w, uint64_t v) {
+  while (v >= 0x80) {
+    w.u8(static_cast<uint8_t>(v | 0x80));
+    v >>= 7;
+  }
+  w.u8(static_cast<uint8_t>(v));
+}
+
+uint64_t readVarint(ByteReader& r) {
+  uint64_t v = 0;
+  for (int shift = 0; shift < 64; shift += 7) {
+    const uint8_t b = r.u8();
+    v |= static_cast<uint64_t>(b & 0x7f) << shift;
+    if (!(b & 0x80)) return v;
+  }
+  fail("a varint is longer than 10 bytes");
+}
+
+float readLogOdds(ByteReader& r, float step) {
+  if (step <= 0.0f) return r.f32();
+  const int16_t q = static_cast<int16_t>(r.u16());
+  return q == kEmptyCode ? SemanticLogOdds::kEmpty : q * step;
+}
+
+void writeLogOdds(ByteWriter& w, float log_odds, float step) {
+  if (step > 0.0f)
+    w.u16(static_cast<uint16_t>(quantise(log_odds, step)));
+  else
+    w.f32(log_odds);
+}
+
+/// The body (MapCodec's layout) of `leaves`, sorted here by Morton code.
+std::vector<uint8_t> writeBody(const SemanticOcTree& tree, std::vector<OutLeaf>& leaves, float step) {
+  std::sort(leaves.begin(), leaves.end(), [](const OutLeaf& a, const OutLeaf& b) { return a.start < b.start; });
+  std::vector<uint8_t> body;
   ByteWriter w(body);
   w.f64(tree.getResolution());
   w.u8(static_cast<uint8_t>(tree.getTreeDepth()));
   w.u8(static_cast<uint8_t>(tree.model().num_stored_classes));
   w.u16(static_cast<uint16_t>(tree.palette().size()));
   for (const SemanticClass& c : tree.palette().classes()) w.u16(c.id);
-  const size_t count_offset = body.size();
-  w.u32(0);
-  return count_offset;
+  w.f32(step);
+  w.u32(static_cast<uint32_t>(leaves.size()));
+  for (const OutLeaf& l : leaves) w.u8(l.depth);
+  uint64_t end = 0;
+  for (const OutLeaf& l : leaves) {
+    writeVarint(w, l.start - end);
+    end = l.start + (uint64_t(1) << (3 * (kTreeDepth - l.depth)));
+  }
+  for (const OutLeaf& l : leaves) w.u8(l.colour_set ? 1 : 0);
+  for (const OutLeaf& l : leaves)
+    if (l.colour_set) {
+      w.u8(l.colour.r);
+      w.u8(l.colour.g);
+      w.u8(l.colour.b);
+    }
+  for (const OutLeaf& l : leaves) w.u8(static_cast<uint8_t>(l.semantics.size()));
+  for (const OutLeaf& l : leaves)
+    for (const ClassLogOdds& e : l.semantics) w.u16(e.class_id);
+  for (const OutLeaf& l : leaves)
+    for (const ClassLogOdds& e : l.semantics) writeLogOdds(w, e.log_odds, step);
+  for (const OutLeaf& l : leaves) writeLogOdds(w, l.semantics.others(), step);
+  return body;
 }
 
-void writeLeaf(ByteWriter& w, const octomap::OcTreeKey& key, unsigned depth, const SemanticOcTreeNode& node,
-               NodeRecord& scratch) {
-  w.u16(key.k[0]);
-  w.u16(key.k[1]);
-  w.u16(key.k[2]);
-  w.u8(static_cast<uint8_t>(depth));
-  scratch.colour_set = node.isColourSet();
-  scratch.colour = node.colour();
-  scratch.semantics = node.semantics();
-  scratch.encode(w);
-}
-
-/// Fills in the leaf count, prepends the outer header and compresses.
-std::vector<uint8_t> seal(std::vector<uint8_t>& body, size_t count_offset, uint32_t leaves, bool delta,
-                          const MapEncodeOptions& options) {
-  for (int i = 0; i < 4; ++i) body[count_offset + i] = static_cast<uint8_t>(leaves >> (8 * i));
+/// Prepends the outer header and compresses.
+std::vector<uint8_t> seal(const std::vector<uint8_t>& body, bool delta, const MapEncodeOptions& options) {
   std::vector<uint8_t> out;
   ByteWriter header(out);
   header.u32(kMagic);
@@ -189,19 +270,23 @@ bool sameParameters(const SemanticOcTree& a, const SemanticOcTree& b) {
 
 }  // namespace
 
+void MapEncodeOptions::validate() const {
+  if (!(log_odds_step >= 0.0f && log_odds_step <= 1.0f))
+    throw std::invalid_argument("MapEncodeOptions: log_odds_step must be in [0, 1]");
+}
+
 std::vector<uint8_t> MapCodec::encode(const SemanticOcTree& tree, const MapEncodeOptions& options) {
-  std::vector<uint8_t> body;
-  const size_t count_offset = beginBody(tree, body);
-  ByteWriter w(body);
-  uint32_t leaves = 0;
-  NodeRecord scratch;
-  for (auto it = tree.begin_leafs(), end = tree.end_leafs(); it != end; ++it, ++leaves)
-    writeLeaf(w, it.getKey(), it.getDepth(), *it, scratch);
-  return seal(body, count_offset, leaves, options.delta, options);
+  options.validate();
+  std::vector<OutLeaf> leaves;
+  leaves.reserve(tree.getNumLeafNodes());
+  for (auto it = tree.begin_leafs(), end = tree.end_leafs(); it != end; ++it)
+    leaves.push_back(outLeaf(it.getKey(), it.getDepth(), *it, options.log_odds_step));
+  return seal(writeBody(tree, leaves, options.log_odds_step), options.delta, options);
 }
 
 std::vector<uint8_t> MapCodec::encodeDelta(const SemanticOcTree& current, SemanticOcTree& reference,
                                            const MapDeltaOptions& delta, const MapEncodeOptions& options) {
+  options.validate();
   if (!sameParameters(current, reference))
     throw std::invalid_argument("MapCodec::encodeDelta: the reference map has another resolution, K_s or palette");
   DeltaCollector collector(current, reference, delta.min_change);
@@ -211,17 +296,16 @@ std::vector<uint8_t> MapCodec::encodeDelta(const SemanticOcTree& current, Semant
     for (auto it = current.begin_leafs(), end = current.end_leafs(); it != end; ++it)
       collector.changed.push_back({it.getKey(), static_cast<unsigned>(it.getDepth()), &*it});
   }
-  std::vector<uint8_t> body;
-  const size_t count_offset = beginBody(current, body);
-  ByteWriter w(body);
-  NodeRecord scratch;
-  for (const DeltaCollector::Changed& c : collector.changed) writeLeaf(w, c.key, c.depth, *c.node, scratch);
+  std::vector<OutLeaf> leaves;
+  leaves.reserve(collector.changed.size());
+  for (const DeltaCollector::Changed& c : collector.changed)
+    leaves.push_back(outLeaf(c.key, c.depth, *c.node, options.log_odds_step));
+  const std::vector<uint8_t> body = writeBody(current, leaves, options.log_odds_step);
   // The receiver's side, exactly as apply() will do it there.
   if (full) reference.clear();
-  for (const DeltaCollector::Changed& c : collector.changed)
-    reference.setLeaf(c.key, c.depth, c.node->semantics(), c.node->isColourSet(), c.node->colour());
+  for (const OutLeaf& l : leaves) reference.setLeaf(l.key, l.depth, l.semantics, l.colour_set, l.colour);
   reference.updateInnerOccupancy();
-  return seal(body, count_offset, static_cast<uint32_t>(collector.changed.size()), !full, options);
+  return seal(body, !full, options);
 }
 
 namespace {
@@ -298,35 +382,70 @@ MapCodec::Decoded MapCodec::decode(const uint8_t* data, size_t size, const MapDe
   if (sorted_ids.front() == kFreeClassId) fail("palette contains class id 0");
   if (std::adjacent_find(sorted_ids.begin(), sorted_ids.end()) != sorted_ids.end()) fail("palette repeats a class id");
 
+  const float step = r.f32();
+  if (!(step >= 0.0f && step <= 1.0f)) fail("log-odds step is not in [0, 1]");
+  map.log_odds_step = step;
   const uint32_t leaf_count = r.u32();
-  if (static_cast<uint64_t>(leaf_count) * kMinLeafBytes > r.remaining())
+  if (static_cast<uint64_t>(leaf_count) * minLeafBytes(step) > r.remaining())
     fail("declares " + std::to_string(leaf_count) + " leaves, more than the payload can hold");
-  map.leaves.reserve(leaf_count);
-  std::vector<std::pair<uint64_t, uint64_t>> regions;
-  regions.reserve(leaf_count);
-  for (uint32_t i = 0; i < leaf_count; ++i) {
-    Leaf leaf;
-    leaf.key.k[0] = r.u16();
-    leaf.key.k[1] = r.u16();
-    leaf.key.k[2] = r.u16();
+  map.leaves.resize(leaf_count);
+  for (Leaf& leaf : map.leaves) {
     leaf.depth = r.u8();
     if (leaf.depth > kTreeDepth) fail("leaf depth " + std::to_string(leaf.depth) + " beyond 16");
-    const uint64_t start = mortonCode(regionStart(leaf.key, leaf.depth));
-    regions.emplace_back(start, start + (uint64_t(1) << (3 * (kTreeDepth - leaf.depth))));
-    leaf.data = NodeRecord::decode(r, "MapCodec leaf");
-    const SemanticLogOdds& s = leaf.data.semantics;
-    if (s.size() > map.num_stored_classes) fail("a leaf stores more classes than K_s");
-    for (const ClassLogOdds& e : s)
-      if (!std::binary_search(sorted_ids.begin(), sorted_ids.end(), e.class_id))
-        fail("a leaf stores class id " + std::to_string(e.class_id) + " which is not in the palette");
-    if ((s.size() == num_classes) != (s.others() == SemanticLogOdds::kEmpty))
+  }
+  // Cubes in Morton order, each starting at or after the end of the one before: sorted
+  // and never overlapping by construction.
+  uint64_t end = 0;
+  for (Leaf& leaf : map.leaves) {
+    const uint64_t gap = readVarint(r), size = uint64_t(1) << (3 * (kTreeDepth - leaf.depth));
+    if (gap > kMortonEnd - end || size > kMortonEnd - (end + gap)) fail("a leaf lies outside the tree");
+    const uint64_t start = end + gap;
+    if (start % size != 0) fail("leaf key is not aligned to its depth " + std::to_string(leaf.depth));
+    end = start + size;
+    const octomap::key_type half = leaf.depth < kTreeDepth ? 1u << (kTreeDepth - leaf.depth - 1) : 0;
+    for (int i = 0; i < 3; ++i) leaf.key.k[i] = static_cast<octomap::key_type>(compactBits3(start >> i) + half);
+  }
+  for (Leaf& leaf : map.leaves) {
+    const uint8_t flags = r.u8();
+    if (flags > 1) fail("unknown node flags " + std::to_string(flags));
+    leaf.data.colour_set = flags & 1;
+  }
+  for (Leaf& leaf : map.leaves)
+    if (leaf.data.colour_set) leaf.data.colour = {r.u8(), r.u8(), r.u8()};
+  std::vector<uint8_t> counts(leaf_count);
+  size_t entries = 0;
+  for (uint8_t& n : counts) {
+    n = r.u8();
+    if (n > map.num_stored_classes) fail("a leaf stores more classes than K_s");
+    entries += n;
+  }
+  std::vector<ClassLogOdds> stored(entries);
+  for (ClassLogOdds& e : stored) {
+    e.class_id = r.u16();
+    if (!std::binary_search(sorted_ids.begin(), sorted_ids.end(), e.class_id))
+      fail("a leaf stores class id " + std::to_string(e.class_id) + " which is not in the palette");
+  }
+  for (ClassLogOdds& e : stored) {
+    e.log_odds = readLogOdds(r, step);
+    if (!std::isfinite(e.log_odds)) fail("log-odds of class " + std::to_string(e.class_id) + " is not finite");
+  }
+  size_t next = 0;
+  for (uint32_t i = 0; i < leaf_count; ++i) {
+    const ClassLogOdds* first = stored.data() + next;
+    const int n = counts[i];
+    next += n;
+    for (int a = 0; a < n; ++a)
+      for (int b = 0; b < a; ++b)
+        if (first[a].class_id == first[b].class_id)
+          fail("class id " + std::to_string(first[a].class_id) + " stored twice in one leaf");
+    const float others = readLogOdds(r, step);
+    if (std::isnan(others) || others == std::numeric_limits<float>::infinity())
+      fail("'others' log-odds is not a number or +inf");
+    if ((n == num_classes) != (others == SemanticLogOdds::kEmpty))
       fail("a leaf's 'others' must be -inf exactly when it stores every class");
-    map.leaves.push_back(std::move(leaf));
+    map.leaves[i].data.semantics.assign(first, n, others);
   }
   if (r.remaining() != 0) fail(std::to_string(r.remaining()) + " unexpected bytes after the last leaf");
-  std::sort(regions.begin(), regions.end());
-  for (size_t i = 1; i < regions.size(); ++i)
-    if (regions[i].first < regions[i - 1].second) fail("two leaves overlap");
   return map;
 }
 

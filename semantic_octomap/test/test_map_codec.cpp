@@ -115,7 +115,7 @@ TEST(MapCodec, HostileSizesAreRefused) {
   const auto tree = sampleTree(3, 1);
   auto raw = MapCodec::encode(*tree, MapEncodeOptions{false, 0, false});
   // Leaf count far beyond what the payload holds (no huge allocation).
-  const size_t leaf_count_offset = 12 + 8 + 1 + 1 + 2 + 2 * 5;
+  const size_t leaf_count_offset = 12 + 8 + 1 + 1 + 2 + 2 * 5 + 4;
   auto many = raw;
   patchU32(many, leaf_count_offset, 0xfffffff0u);
   EXPECT_THROW(MapCodec::decode(many), std::runtime_error);
@@ -151,8 +151,10 @@ TEST(MapCodec, RefusesMapsThatDoNotFitTheTarget) {
 }
 
 TEST(MapCodec, InvalidLeavesAreRefused) {
-  // Hand-made bodies: one leaf with a given record.
-  auto payload = [](uint8_t depth, uint16_t key, uint16_t class_id, float log_odds, float others, uint8_t n) {
+  // Hand-made bodies (f32 values): one leaf at Morton code `start` with a given record.
+  const uint64_t centre = uint64_t(7) << 45;  // key (32768, 32768, 32768)
+  auto payload = [](uint8_t depth, uint64_t start, uint16_t class_id, float log_odds, float others, uint8_t n,
+                    uint8_t flags = 0) {
     std::vector<uint8_t> body;
     ByteWriter w(body);
     w.f64(0.2);
@@ -161,41 +163,77 @@ TEST(MapCodec, InvalidLeavesAreRefused) {
     w.u16(2);
     w.u16(1);
     w.u16(2);
+    w.f32(0.0f);
     w.u32(1);
-    w.u16(key);
-    w.u16(key);
-    w.u16(key);
     w.u8(depth);
-    w.u8(0);
-    w.u8(0);
-    w.u8(0);
-    w.u8(0);
-    w.u8(n);
-    for (int i = 0; i < n; ++i) {
-      w.u16(class_id);
-      w.f32(log_odds);
+    for (uint64_t v = start; ; v >>= 7) {
+      if (v < 0x80) {
+        w.u8(static_cast<uint8_t>(v));
+        break;
+      }
+      w.u8(static_cast<uint8_t>(v | 0x80));
     }
+    w.u8(flags);
+    if (flags & 1) w.bytes("abc", 3);
+    w.u8(n);
+    for (int i = 0; i < n; ++i) w.u16(class_id);
+    for (int i = 0; i < n; ++i) w.f32(log_odds);
     w.f32(others);
     std::vector<uint8_t> out;
     ByteWriter h(out);
     h.u32(0x4d4f5352);
-    h.u16(1);
+    h.u16(MapCodec::kVersion);
     h.u8(0);
     h.u8(0);
     h.u32(static_cast<uint32_t>(body.size()));
     out.insert(out.end(), body.begin(), body.end());
     return out;
   };
-  EXPECT_NO_THROW(MapCodec::decode(payload(16, 32768, 1, 0.5f, -1.0f, 1)));
-  EXPECT_THROW(MapCodec::decode(payload(16, 32768, 7, 0.5f, -1.0f, 1)), std::runtime_error);  // not in palette
-  EXPECT_THROW(MapCodec::decode(payload(16, 32768, 1, std::nanf(""), -1.0f, 1)), std::runtime_error);
-  EXPECT_THROW(MapCodec::decode(payload(16, 32768, 1, 0.5f, std::nanf(""), 1)), std::runtime_error);
-  EXPECT_THROW(MapCodec::decode(payload(16, 32768, 1, 0.5f, -1.0f, 2)), std::runtime_error);  // id twice
-  EXPECT_THROW(MapCodec::decode(payload(17, 32768, 1, 0.5f, -1.0f, 1)), std::runtime_error);  // depth
-  EXPECT_THROW(MapCodec::decode(payload(15, 32768, 1, 0.5f, -1.0f, 1)), std::runtime_error);  // unaligned key
-  EXPECT_NO_THROW(MapCodec::decode(payload(15, 32769, 1, 0.5f, -1.0f, 1)));
-  EXPECT_THROW(MapCodec::decode(payload(16, 32768, 1, 0.5f, -std::numeric_limits<float>::infinity(), 1)),
+  const MapCodec::Decoded ok = MapCodec::decode(payload(16, centre, 1, 0.5f, -1.0f, 1, 1));
+  ASSERT_EQ(ok.leaves.size(), 1u);
+  EXPECT_EQ(ok.leaves[0].key, octomap::OcTreeKey(32768, 32768, 32768));
+  EXPECT_EQ(ok.leaves[0].data.colour.g, 'b');
+  EXPECT_THROW(MapCodec::decode(payload(16, centre, 7, 0.5f, -1.0f, 1)), std::runtime_error);  // not in palette
+  EXPECT_THROW(MapCodec::decode(payload(16, centre, 1, std::nanf(""), -1.0f, 1)), std::runtime_error);
+  EXPECT_THROW(MapCodec::decode(payload(16, centre, 1, 0.5f, std::nanf(""), 1)), std::runtime_error);
+  EXPECT_THROW(MapCodec::decode(payload(16, centre, 1, 0.5f, -1.0f, 2)), std::runtime_error);  // id twice
+  EXPECT_THROW(MapCodec::decode(payload(16, centre, 1, 0.5f, -1.0f, 4)), std::runtime_error);  // n > K_s
+  EXPECT_THROW(MapCodec::decode(payload(17, centre, 1, 0.5f, -1.0f, 1)), std::runtime_error);  // depth
+  EXPECT_THROW(MapCodec::decode(payload(15, centre + 1, 1, 0.5f, -1.0f, 1)), std::runtime_error);  // unaligned
+  EXPECT_THROW(MapCodec::decode(payload(16, uint64_t(1) << 48, 1, 0.5f, -1.0f, 1)), std::runtime_error);  // outside
+  EXPECT_THROW(MapCodec::decode(payload(16, centre, 1, 0.5f, -1.0f, 1, 2)), std::runtime_error);  // flags
+  const MapCodec::Decoded coarse = MapCodec::decode(payload(15, centre, 1, 0.5f, -1.0f, 1));
+  EXPECT_EQ(coarse.leaves[0].key, octomap::OcTreeKey(32769, 32769, 32769)) << "a depth-15 node's key";
+  EXPECT_THROW(MapCodec::decode(payload(16, centre, 1, 0.5f, -std::numeric_limits<float>::infinity(), 1)),
                std::runtime_error);  // others empty although class 2 is not stored
+}
+
+TEST(MapCodec, QuantisedLogOddsAreWithinHalfAStepAndSmaller) {
+  const auto tree = sampleTree(4);
+  const auto exact = MapCodec::encode(*tree, MapEncodeOptions());
+  MapEncodeOptions options;
+  options.log_odds_step = 1.0f / 128.0f;
+  const auto packed = MapCodec::encode(*tree, options);
+  EXPECT_LT(packed.size(), exact.size());
+  const MapCodec::Decoded decoded = MapCodec::decode(packed);
+  EXPECT_EQ(decoded.log_odds_step, options.log_odds_step);
+  SemanticOcTree copy(tree->options());
+  MapCodec::apply(decoded, copy);
+  const int K = tree->model().num_classes;
+  float worst = 0.0f;
+  for (auto it = tree->begin_leafs(), end = tree->end_leafs(); it != end; ++it) {
+    const SemanticOcTreeNode* n = copy.search(it.getKey());
+    ASSERT_NE(n, nullptr);
+    worst = std::max(worst, maxLogOddsDifference(n->semantics(), it->semantics(), K));
+    EXPECT_EQ(n->colour(), it->colour());
+  }
+  EXPECT_GT(worst, 0.0f);
+  EXPECT_LE(worst, 0.5f / 128.0f + 1e-6f);
+  MapEncodeOptions bad;
+  bad.log_odds_step = -0.1f;
+  EXPECT_THROW(MapCodec::encode(*tree, bad), std::invalid_argument);
+  bad.log_odds_step = std::nanf("");
+  EXPECT_THROW(MapCodec::encode(*tree, bad), std::invalid_argument);
 }
 
 /// Every finest voxel the two trees know has the same node data: each leaf of one is
@@ -273,6 +311,32 @@ TEST(MapCodecDelta, SmallChangesWaitUntilTheyExceedTheThreshold) {
     EXPECT_LE(worst, coarse.min_change) << "step " << step;
   }
   EXPECT_LT(coarse_leaves, exact_leaves);
+}
+
+TEST(MapCodecDelta, QuantisedDeltasKeepTheReferenceEqualToTheReceiver) {
+  // The reference holds what the receiver decoded (quantised), so the sender's next
+  // delta is measured against what the receiver really has, and with min_change above
+  // the step an unchanged map gives an empty delta.
+  GrowingMap sender;
+  const int K = sender.tree->model().num_classes;
+  SemanticOcTree reference(sender.tree->options()), receiver(sender.tree->options());
+  MapDeltaOptions delta{0.01f};
+  MapEncodeOptions options;
+  options.log_odds_step = 1.0f / 128.0f;
+  for (int step = 0; step < 4; ++step) {
+    sender.grow();
+    MapCodec::apply(MapCodec::decode(MapCodec::encodeDelta(*sender.tree, reference, delta, options)), receiver);
+    EXPECT_EQ(fingerprint(reference), fingerprint(receiver)) << "step " << step;
+    float worst = 0.0f;
+    for (auto it = sender.tree->begin_leafs(), end = sender.tree->end_leafs(); it != end; ++it) {
+      const SemanticOcTreeNode* n = receiver.search(it.getKey());
+      ASSERT_NE(n, nullptr);
+      worst = std::max(worst, maxLogOddsDifference(n->semantics(), it->semantics(), K));
+    }
+    EXPECT_LE(worst, delta.min_change) << "step " << step;
+  }
+  const MapCodec::Decoded idle = MapCodec::decode(MapCodec::encodeDelta(*sender.tree, reference, delta, options));
+  EXPECT_EQ(idle.leaves.size(), 0u);
 }
 
 TEST(MapCodecDelta, MapThatLostARegionIsSentInFull) {

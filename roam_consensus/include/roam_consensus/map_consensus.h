@@ -8,6 +8,7 @@
 #include "roam_consensus/communication_graph.h"
 #include "roam_consensus/leaf_field.h"
 #include "roam_consensus/log_odds_expansion.h"
+#include "roam_consensus/map_sender.h"
 #include "semantic_octomap/semantic_octree.h"
 
 namespace roam {
@@ -38,9 +39,19 @@ struct MapConsensusOptions {
   /// step on the others: bench_consensus measures the bytes per round of both.
   double consensus_step = 1.0;
   double gradient_step = 1.0;   ///< alpha_m^(k) = gradient_step / (k + 1) (Table 6.1: 1 / (k + 1)); `gradient` only
+  /// The step the messages carry log-odds in (MapSenderOptions::encode, 0 for f32).
+  /// Line 4 leaves out differences of up to 1.5 steps between two robots' messages:
+  /// the states below them differ by less than a step, by rounding, and correcting
+  /// them moved the states of a team without new data by a step in every round for ever
+  /// (each robot's state keeps what its last message rounded away, so the messages of
+  /// equal states need not be equal), the deltas never empty. At rest the team maps
+  /// then differ by up to |V| x 1.5 steps per class (0.035 for 3 robots); with 0 they
+  /// agree exactly. The sum of the states stays the sum of the evidence (the edge's
+  /// two ends leave out the same difference).
+  float log_odds_step = kMapMessageLogOddsStep;
 
   /// Throws std::invalid_argument unless 0 <= eps_m <= 1 (then the step is a convex
-  /// combination, A being row-stochastic) and gradient_step >= 0.
+  /// combination, A being row-stochastic), gradient_step >= 0 and 0 <= log_odds_step <= 1.
   void validate() const;
 };
 

@@ -8,19 +8,30 @@
 
 namespace roam {
 
+/// The log-odds step of map messages (MapEncodeOptions::log_odds_step) and of the
+/// consensus state they carry (MapConsensusOptions::log_odds_step).
+constexpr float kMapMessageLogOddsStep = 1.0f / 128.0f;
+
 struct MapSenderOptions {
   /// Leaves whose class log-odds moved by at most this since the receivers' copy wait
   /// (MapDeltaOptions). Consensus moves every shared leaf a little at each integration;
   /// 0.01 keeps those ripples off the link, and the receivers' copy within 0.01 of the
   /// map.
   MapDeltaOptions delta{0.01f};
-  MapEncodeOptions encode;
+  /// Log-odds go out as multiples of 1/128 (MapEncodeOptions::log_odds_step): the
+  /// receivers' copy is then up to 0.004 off, within delta.min_change, and a team run's
+  /// map messages are about half as large as with f32 values.
+  MapEncodeOptions encode{true, 3, false, kMapMessageLogOddsStep};
   /// Every full_period-th message is the full map; 0: only the first and those after
   /// restart(). A neighbour that joined late or lost a message (NeighbourMapBuffer
   /// refuses a delta after a gap) asks for a full map (roam/Consensus restarts the
   /// sender for it), so periodic full maps are not needed to recover: in the 12 m office
   /// one every 12 rounds was 630 kB a minute, about half of what a robot sent. 1: always full.
   int full_period = 0;
+  /// Throws std::invalid_argument naming the bad option: full_period < 0, min_change < 0,
+  /// a bad log_odds_step, or a log_odds_step above min_change (every quantised leaf would
+  /// differ from the receivers' copy by more than min_change and go out in every delta).
+  void validate() const;
 };
 
 /// One message for roam/SemanticOctomap.

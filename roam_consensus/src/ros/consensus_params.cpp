@@ -77,6 +77,10 @@ void readMapConsensus(const ros::NodeHandle& nh, ConsensusNodeOptions& o) {
   o.sender.delta.min_change =
       static_cast<float>(nonNegativeParam(nh, "map_min_change", o.sender.delta.min_change));
   o.sender.full_period = intParamAtLeast(nh, "map_full_period", o.sender.full_period, 0);
+  o.sender.encode.log_odds_step =
+      static_cast<float>(nonNegativeParam(nh, "map_log_odds_step", o.sender.encode.log_odds_step));
+  validated(o.sender, "map_log_odds_step");
+  o.map.log_odds_step = o.sender.encode.log_odds_step;
 }
 
 void readPlanning(const ros::NodeHandle& nh, ConsensusNodeOptions& o) {

@@ -16,6 +16,12 @@ struct MapEncodeOptions {
   bool compress = true;
   int zstd_level = 3;
   bool delta = false;  ///< marks the leaves as a partial update
+  /// 0: log-odds as f32, exactly. Otherwise each is sent as the nearest multiple of this
+  /// step (an i16 count, up to +-32767 steps; MapSender uses 1/128, an error of at most
+  /// 0.004): a float's low mantissa bits are noise to zstd, so a leaf costs about half.
+  float log_odds_step = 0.0f;
+  /// Throws std::invalid_argument unless 0 <= log_odds_step <= 1.
+  void validate() const;
 };
 
 /// Which leaves a delta carries (MapCodec::encodeDelta).
@@ -37,14 +43,23 @@ struct MapDecodeLimits {
 /// All fields little-endian, written one by one:
 ///   u32 magic "RSOM" | u16 version | u8 flags (bit 0 zstd, bit 1 delta) | u8 0 | u32 body size
 ///   body (zstd frame when compressed):
-///     f64 resolution | u8 tree depth | u8 K_s | u16 K | K x u16 palette ids | u32 leaf count
-///     per leaf: u16 key x, y, z | u8 depth | NodeRecord (colour, classes, others)
+///     f64 resolution | u8 tree depth | u8 K_s | u16 K | K x u16 palette ids |
+///     f32 log-odds step s (0: values are f32) | u32 leaf count N |
+///     then column by column, the leaves in Morton order of their cubes:
+///     N x u8 depth | N x varint gap (a cube's first voxel's Morton code minus the end
+///     of the cube before; sorted and never overlapping by construction) |
+///     N x u8 colour flag | 3 x u8 rgb per leaf with the flag |
+///     N x u8 n (stored classes) | sum n x u16 class id | sum n x value (log-odds) |
+///     N x value (others)
+///   value: f32 when s = 0, else i16 q for q s (others: -32768 for -inf).
 /// Every leaf carries its occupancy and semantics; inner nodes are rebuilt (Alg. 2)
-/// by the receiver.
+/// by the receiver. Columns, not records: like values lie together, and zstd takes a
+/// team run's deltas to 4.4 bytes a leaf (s = 1/128) against 10.5 for v1's records of
+/// f32 values.
 class MapCodec {
  public:
-  static constexpr const char* kName = "roam_semantic_v1";
-  static constexpr uint16_t kVersion = 1;
+  static constexpr const char* kName = "roam_semantic_v2";
+  static constexpr uint16_t kVersion = 2;
 
   struct Leaf {
     octomap::OcTreeKey key;
@@ -57,11 +72,12 @@ class MapCodec {
     uint32_t body_size = 0;
     double resolution = 0.0;
     int num_stored_classes = 0;
+    float log_odds_step = 0.0f;  ///< MapEncodeOptions::log_odds_step of the sender
     std::vector<uint16_t> class_ids;
     std::vector<Leaf> leaves;
   };
 
-  /// All leaves of the tree.
+  /// All leaves of the tree. Throws std::invalid_argument for bad options.
   static std::vector<uint8_t> encode(const SemanticOcTree& tree, const MapEncodeOptions& options);
   /// The leaves of `current` that a receiver holding `reference` lacks or holds off by
   /// more than delta.min_change, as a delta payload (options.delta is ignored), and
@@ -85,6 +101,8 @@ class MapCodec {
   static Decoded decode(const std::vector<uint8_t>& data, const MapDecodeLimits& limits = MapDecodeLimits()) {
     return decode(data.data(), data.size(), limits);
   }
+  /// `s` as a receiver decodes it from a payload of log_odds_step `step` (0: s itself).
+  static SemanticLogOdds quantised(const SemanticLogOdds& s, float step);
   /// Checks the decoded map against `tree` (resolution, palette ids, K_s) and, only
   /// if everything fits, writes it: a full map replaces the tree's content, a delta
   /// overwrites the leaves it carries. Throws std::runtime_error before any change.

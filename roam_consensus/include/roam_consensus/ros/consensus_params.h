@@ -65,7 +65,7 @@ struct ConsensusNodeOptions {
 };
 
 /// Reads and checks ~robots (or ~team), ~robot_id, ~topology, ~mode, ~map_local_step,
-/// ~map_consensus_step, ~map_gradient_step, ~map_min_change, ~map_full_period,
+/// ~map_consensus_step, ~map_gradient_step, ~map_min_change, ~map_full_period, ~map_log_odds_step,
 /// ~plan_consensus_step, ~plan_gradient_step, ~overlap_weight, ~overlap_distance,
 /// ~gamma, ~plan_iterations, ~plan_max_step, ~horizon, ~ready_fraction,
 /// ~silence_timeout, ~map_publish_period, ~map_integrate_delay, ~plan_publish_period,
