@@ -514,8 +514,10 @@ class ConsensusNodelet : public nodelet::Nodelet {
     plan_sent_ = clock();
     plan_finished_ = false;
     path_pub_.publish(path);
-    NODELET_INFO("round %llu done: %s with %zu poses", static_cast<unsigned long long>(planner_->round()),
-                 moves ? "following the own row" : "nowhere to go, looking around", poses.size());
+    NODELET_INFO("round %llu done: %s with %zu poses (%zu unknown ground cells in view)",
+                 static_cast<unsigned long long>(planner_->round()),
+                 moves ? "following the own row" : "nowhere to go, looking around", poses.size(),
+                 moves ? row_progress_->initialUnknown() : size_t(0));
   }
 
   /// ~save_team_map: the team map (.ot, written atomically), as the mapper's save_map
