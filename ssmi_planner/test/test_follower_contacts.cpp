@@ -48,7 +48,7 @@ TEST(FollowerContacts, KeepsTheNewestPointsUpToItsCapacity) {
   for (int i = 0; i < 5; ++i) contacts.addPermanent({static_cast<double>(i), 0.0});
   ASSERT_EQ(contacts.size(), 3u);
   EXPECT_EQ(contacts.points().front(), Eigen::Vector2d(2.0, 0.0));
-  EXPECT_EQ(contacts.newest(), Eigen::Vector2d(4.0, 0.0));
+  EXPECT_EQ(contacts.points().back(), Eigen::Vector2d(4.0, 0.0));
   FollowerContacts none(0);
   none.addPermanent({0.0, 0.0});
   EXPECT_TRUE(none.empty());

@@ -54,8 +54,8 @@ struct MapDecodeLimits {
 ///   value: f32 when s = 0, else i16 q for q s (others: -32768 for -inf).
 /// Every leaf carries its occupancy and semantics; inner nodes are rebuilt (Alg. 2)
 /// by the receiver. Columns, not records: like values lie together, and zstd takes a
-/// team run's deltas to 4.4 bytes a leaf (s = 1/128) against 10.5 for v1's records of
-/// f32 values.
+/// team run's deltas to 6.2 bytes a leaf (s = 1/128; README, consensus) against 10.5 for
+/// v1's records of f32 values.
 class MapCodec {
  public:
   static constexpr const char* kName = "roam_semantic_v2";

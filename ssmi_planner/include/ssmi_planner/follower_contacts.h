@@ -33,8 +33,6 @@ class FollowerContacts {
   std::vector<Eigen::Vector2d> points() const;
   std::size_t size() const { return contacts_.size(); }
   bool empty() const { return contacts_.empty(); }
-  /// The newest point (size() > 0).
-  const Eigen::Vector2d& newest() const { return contacts_.back().point; }
 
  private:
   struct Contact {
