@@ -88,5 +88,7 @@ path_follower:                  # roam/PathFollower: pure pursuit along planned_
   obstacle_min_z: 0.25          # [m] above the base frame's origin (the ground): lower points are the ground (range noise)
   obstacle_max_z: 1.2           # [m] higher points pass overhead (the robot's height, as projection_max_z)
   obstacle_max_range: 3.0       # [m] from the sensor, horizontally; farther points are left to the map
+  obstacle_min_range: 0.2       # [m] from the sensor; nearer points are left out (a depth camera's minimum range)
   obstacle_lifetime: 20.0       # [s] a cell not seen again for this long is forgotten
   obstacle_min_scans: 2         # scans that must put a point into a 5 cm cell before it counts
+  obstacle_vote_window: 1.0     # [s] ... each within this of the one before (noise-lifted floor points are rare events)

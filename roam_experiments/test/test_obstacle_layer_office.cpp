@@ -1,11 +1,13 @@
 // The follower's obstacle layer (ssmi_planner's RecentObstacles) on what roam/SimRobot's
-// camera sees in the office, with its range noise (0.1 m along each ray): the floor
-// around the robot does not become obstacles, and the edge of a table top the 0.2 m
-// map loses does.
+// camera sees in the office, with its range noise (0.1 m along each ray), from the
+// camera mounts the launch files use: the floor around the robot does not become
+// obstacles, not even under a robot standing still (a team's start), and the edge of a
+// table top the 0.2 m map loses does.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cstdio>
+#include <string>
 #include <vector>
 
 #include "roam_experiments/simulated_sensor.h"
@@ -18,21 +20,32 @@ namespace roam {
 namespace experiments {
 namespace {
 
-/// roam/SimRobot's camera: 160 x 120, 87 degrees, 0.2 m ahead, 0.5 m up, 0.1 rad down.
-SimulatedSensorOptions simRobotCamera() {
+/// A camera of 160 x 120 pixels, 87 degrees, `ahead` m ahead of the base and `up` m up,
+/// pitched `down` rad.
+struct CameraMount {
+  std::string name;
+  double ahead, up, down;
+};
+
+/// explore.launch's roam/SimRobot and config/jackal.yaml's (robot.launch; scripts/team
+/// --multimaster runs it with the simulator as its drivers), then config/husky.yaml's.
+const CameraMount kSim{"sim", 0.2, 0.5, 0.1}, kJackal{"jackal", 0.18, 0.3, 0.1}, kHusky{"husky", 0.35, 0.65, 0.15};
+
+SimulatedSensorOptions cameraOn(const CameraMount& mount) {
   SimulatedSensorOptions o;
   o.camera = sim::CameraModel::fromHorizontalFov(160, 120, 87.0 * M_PI / 180.0);
   Eigen::Isometry3d body = Eigen::Isometry3d::Identity();
-  body.translation() = Eigen::Vector3d(0.2, 0.0, 0.5);
-  body.linear() = Eigen::AngleAxisd(0.1, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  body.translation() = Eigen::Vector3d(mount.ahead, 0.0, mount.up);
+  body.linear() = Eigen::AngleAxisd(mount.down, Eigen::Vector3d::UnitY()).toRotationMatrix();
   o.base_T_camera = body * sim::cameraBodyToOptical();
   return o;
 }
 
 /// The layer after `scans` frames from `pose`, 0.1 s apart, surfaces only (as
 /// surfacePointsFromPointCloud2 reads roam/SemanticCloud's cloud).
-RecentObstacles layerFrom(const sim::World& world, const PlanarPose& pose, int scans, uint64_t seed) {
-  const SimulatedSensorOptions sensor = simRobotCamera();
+RecentObstacles layerFrom(const sim::World& world, const CameraMount& mount, const PlanarPose& pose, int scans,
+                          uint64_t seed) {
+  const SimulatedSensorOptions sensor = cameraOn(mount);
   RecentObstacles layer;
   for (int k = 0; k < scans; ++k) {
     const Scan s = simulateScan(world, sensor, pose, seed * 1000 + k);
@@ -51,25 +64,59 @@ sim::VoxelWorld office() {
   return sim::makeOffice(0, 12.0, o);
 }
 
+/// The cells' distances to the nearest solid of the band, sorted, printed.
+std::vector<double> sortedDistances(std::vector<double> distances, const std::string& what) {
+  std::sort(distances.begin(), distances.end());
+  if (!distances.empty())
+    std::printf("%s: %zu cells; distance to the nearest solid: median %.3f, 99 %% %.3f, max %.3f m\n", what.c_str(),
+                distances.size(), distances[distances.size() / 2], distances[distances.size() * 99 / 100],
+                distances.back());
+  return distances;
+}
+
 // 20 random poses at least 1 m from anything, 10 frames each: every cell lies within the
 // range noise's smear (0.1 m along each ray) of a solid of the band. With min_z 0.15 m
 // cells up to 1.9 m from any solid came up (floor points that the noise pulled towards
-// the camera, below its lowest rays).
+// the camera, below its lowest rays). Not so on the Husky's mount: its band begins 0.4 m
+// below the lens, and the simulator's noise, ten times a real camera's at 1 m, puts
+// some cells 1.3 m off any solid (config/husky.yaml, README).
 TEST(ObstacleLayerInTheOffice, NoCellFarFromASolidOfTheBaseBand) {
   const sim::VoxelWorld world = office();
   const WorldClearance clearance(world, ClearanceOptions());
-  std::vector<double> distances;
-  for (const PlanarPose& pose : clearance.randomFreePoses(20, 1.0, 3)) {
-    const RecentObstacles layer = layerFrom(world, pose, 10, static_cast<uint64_t>(pose.x * 1000));
-    for (const Eigen::Vector2d& c : layer.obstacles()) distances.push_back(clearance.at(c));
+  for (const CameraMount& mount : {kSim, kJackal}) {
+    SCOPED_TRACE(mount.name);
+    std::vector<double> distances;
+    for (const PlanarPose& pose : clearance.randomFreePoses(20, 1.0, 3)) {
+      const RecentObstacles layer = layerFrom(world, mount, pose, 10, static_cast<uint64_t>(pose.x * 1000));
+      for (const Eigen::Vector2d& c : layer.obstacles()) distances.push_back(clearance.at(c));
+    }
+    distances = sortedDistances(distances, mount.name);
+    ASSERT_GT(distances.size(), 1000u);
+    EXPECT_LE(distances[distances.size() / 2], 0.1);
+    EXPECT_LE(distances.back(), 0.4);
   }
-  ASSERT_GT(distances.size(), 1000u);
-  std::sort(distances.begin(), distances.end());
-  std::printf("%zu cells; distance to the nearest solid: median %.3f, 95 %% %.3f, 99 %% %.3f, max %.3f m\n",
-              distances.size(), distances[distances.size() / 2], distances[distances.size() * 95 / 100],
-              distances[distances.size() * 99 / 100], distances.back());
-  EXPECT_LE(distances[distances.size() / 2], 0.1);
-  EXPECT_LE(distances.back(), 0.4);
+}
+
+// A robot standing at a team's start (the crossing of the office, 1.2 m from the nearest
+// wall) while the first plan is made: 200 frames (20 s, the layer's lifetime) from one
+// pose. Its noise-lifted floor points fall into the same few cells just before the
+// camera frame after frame; before ~vote_window and ~min_range two of them made a cell
+// an obstacle, 1.56 m from any solid before the Jackal (0.05 m ahead of its lens) and
+// 1.28 m before the Husky, and robot1 of team_multimaster_test stood blocked at the
+// team's start for 30 s.
+TEST(ObstacleLayerInTheOffice, NoCellAppearsBeforeARobotStandingStill) {
+  const sim::VoxelWorld world = office();
+  const WorldClearance clearance(world, ClearanceOptions());
+  for (const CameraMount& mount : {kSim, kJackal, kHusky}) {
+    SCOPED_TRACE(mount.name);
+    for (const PlanarPose& start : {PlanarPose{0.0, 0.0, 0.0}, PlanarPose{0.0, 0.0, 1.5708}}) {
+      const RecentObstacles layer = layerFrom(world, mount, start, 200, 7);
+      std::vector<double> distances;
+      for (const Eigen::Vector2d& c : layer.obstacles()) distances.push_back(clearance.at(c));
+      distances = sortedDistances(distances, mount.name + " standing");
+      EXPECT_TRUE(distances.empty() || distances.back() <= 0.4) << distances.back();
+    }
+  }
 }
 
 // The table a robot of scripts/team stalled against (its top's corner at (4.66, 3.69),
@@ -77,7 +124,7 @@ TEST(ObstacleLayerInTheOffice, NoCellFarFromASolidOfTheBaseBand) {
 TEST(ObstacleLayerInTheOffice, TheEdgeOfATableTopIsAnObstacle) {
   const sim::VoxelWorld world = office();
   const PlanarPose facing_the_corner{5.2, 2.9, 2.17};
-  const RecentObstacles layer = layerFrom(world, facing_the_corner, 10, 1);
+  const RecentObstacles layer = layerFrom(world, kSim, facing_the_corner, 10, 1);
   int on_the_top = 0;
   for (const Eigen::Vector2d& c : layer.obstacles()) {
     bool top = false;

@@ -13,8 +13,11 @@ void RecentObstaclesOptions::validate() const {
   };
   require(std::isfinite(min_z) && std::isfinite(max_z) && min_z < max_z, "min_z must be below max_z, both finite");
   require(std::isfinite(max_range) && max_range > 0.0, "max_range must be positive");
+  require(std::isfinite(min_range) && min_range >= 0.0 && min_range < max_range,
+          "min_range must be non-negative and below max_range");
   require(std::isfinite(lifetime) && lifetime > 0.0, "lifetime must be positive");
   require(min_scans >= 1, "min_scans must be at least 1");
+  require(std::isfinite(vote_window) && vote_window > 0.0, "vote_window must be positive");
   require(std::isfinite(cell_size) && cell_size > 0.0, "cell_size must be positive");
 }
 
@@ -25,6 +28,7 @@ bool RecentObstacles::insert(const std::vector<Eigen::Vector3d>& points, const E
   bool changed = expire(stamp);
   if (!sensor.allFinite() || !std::isfinite(ground_z) || !std::isfinite(stamp)) return changed;
   const double range2 = options_.max_range * options_.max_range;
+  const double min_range2 = options_.min_range * options_.min_range;
   // Keys stay within int32 for any point closer than 1e8 cells to the origin.
   const double max_coordinate = 1e8 * options_.cell_size;
   scan_.clear();
@@ -33,6 +37,7 @@ bool RecentObstacles::insert(const std::vector<Eigen::Vector3d>& points, const E
     const double height = p.z() - ground_z;
     if (height > options_.max_z) continue;
     if ((p.head<2>() - sensor.head<2>()).squaredNorm() > range2) continue;
+    if ((p - sensor).squaredNorm() < min_range2) continue;
     if (std::fabs(p.x()) > max_coordinate || std::fabs(p.y()) > max_coordinate) continue;
     const int32_t ix = static_cast<int32_t>(std::floor(p.x() / options_.cell_size));
     const int32_t iy = static_cast<int32_t>(std::floor(p.y() / options_.cell_size));
@@ -46,6 +51,7 @@ bool RecentObstacles::insert(const std::vector<Eigen::Vector3d>& points, const E
     Cell& c = it->second;
     if (!fresh) {
       if (stamp == c.last_seen) continue;  // this scan again
+      if (c.scans < options_.min_scans && stamp - c.last_seen > options_.vote_window) c.scans = 0;
       c.last_seen = std::max(c.last_seen, stamp);
       ++c.scans;
     }

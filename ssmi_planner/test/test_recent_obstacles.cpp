@@ -3,8 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <stdexcept>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "ssmi_planner/motion_check.h"
@@ -74,6 +77,31 @@ TEST(RecentObstacles, FartherThanTheRangeIsLeftToTheMap) {
   EXPECT_NEAR(layer.obstacles()[0].x(), 12.925, 1e-9);
 }
 
+TEST(RecentObstacles, NearerThanTheMinimumRangeIsLeftOut) {
+  RecentObstacles layer(oneScan());  // 0.2 m
+  // A floor point the noise pulled to 0.07 m before a lens 0.3 m up, one at 0.25 m.
+  const Eigen::Vector3d lens(0.18, 0.0, 0.3);
+  layer.insert({{0.225, -0.025, 0.25}, {0.43, 0.0, 0.29}}, lens, 0.0, 1.0);
+  ASSERT_EQ(layer.size(), 1u);
+  EXPECT_NEAR(layer.obstacles()[0].x(), 0.425, 1e-9);
+}
+
+TEST(RecentObstacles, VotesFartherApartThanTheWindowDoNotAddUp) {
+  RecentObstaclesOptions o;  // min_scans 2, vote_window 1 s
+  o.lifetime = 100.0;
+  RecentObstacles layer(o);
+  const std::vector<Eigen::Vector3d> lifted = {{1.01, 0.01, 0.3}};
+  EXPECT_FALSE(layer.insert(lifted, kSensor, 0.0, 0.0));
+  EXPECT_FALSE(layer.insert(lifted, kSensor, 0.0, 1.5));  // 1.5 s later: starts afresh
+  EXPECT_FALSE(layer.insert(lifted, kSensor, 0.0, 3.0));
+  EXPECT_EQ(layer.size(), 0u);
+  EXPECT_TRUE(layer.insert(lifted, kSensor, 0.0, 3.9));  // 0.9 s after the last: counts
+  EXPECT_EQ(layer.size(), 1u);
+  // Once it counts, it is kept for the lifetime, however long it is out of view.
+  EXPECT_FALSE(layer.insert({}, kSensor, 0.0, 60.0));
+  EXPECT_EQ(layer.size(), 1u);
+}
+
 TEST(RecentObstacles, ACellNotSeenForItsLifetimeIsForgottenSeeingItAgainKeepsIt) {
   RecentObstaclesOptions o = oneScan();
   o.lifetime = 5.0;
@@ -106,7 +134,7 @@ TEST(RecentObstacles, NonFinitePointsAndPosesAreSkipped) {
 }
 
 TEST(RecentObstacles, BadOptionsAreRefusedByName) {
-  auto message = [](RecentObstaclesOptions o) -> std::string {
+  auto message = [](const RecentObstaclesOptions& o) -> std::string {
     try {
       o.validate();
     } catch (const std::invalid_argument& e) {
@@ -114,23 +142,22 @@ TEST(RecentObstacles, BadOptionsAreRefusedByName) {
     }
     return "";
   };
-  RecentObstaclesOptions o;
-  EXPECT_EQ(message(o), "");
-  o.max_z = o.min_z;
-  EXPECT_EQ(message(o).rfind("min_z", 0), 0u);
-  o = RecentObstaclesOptions();
-  o.max_range = 0.0;
-  EXPECT_EQ(message(o).rfind("max_range", 0), 0u);
-  o = RecentObstaclesOptions();
-  o.lifetime = std::numeric_limits<double>::infinity();
-  EXPECT_EQ(message(o).rfind("lifetime", 0), 0u);
-  o = RecentObstaclesOptions();
-  o.min_scans = 0;
-  EXPECT_EQ(message(o).rfind("min_scans", 0), 0u);
-  o = RecentObstaclesOptions();
-  o.cell_size = -0.05;
-  EXPECT_EQ(message(o).rfind("cell_size", 0), 0u);
-  EXPECT_THROW(RecentObstacles{o}, std::invalid_argument);
+  EXPECT_EQ(message(RecentObstaclesOptions()), "");
+  const std::vector<std::pair<std::string, std::function<void(RecentObstaclesOptions&)>>> bad = {
+      {"min_z", [](RecentObstaclesOptions& o) { o.max_z = o.min_z; }},
+      {"max_range", [](RecentObstaclesOptions& o) { o.max_range = 0.0; }},
+      {"min_range", [](RecentObstaclesOptions& o) { o.min_range = o.max_range; }},
+      {"lifetime", [](RecentObstaclesOptions& o) { o.lifetime = std::numeric_limits<double>::infinity(); }},
+      {"min_scans", [](RecentObstaclesOptions& o) { o.min_scans = 0; }},
+      {"vote_window", [](RecentObstaclesOptions& o) { o.vote_window = 0.0; }},
+      {"cell_size", [](RecentObstaclesOptions& o) { o.cell_size = -0.05; }},
+  };
+  for (const auto& [name, spoil] : bad) {
+    RecentObstaclesOptions o;
+    spoil(o);
+    EXPECT_EQ(message(o).rfind(name, 0), 0u) << name << ": " << message(o);
+    EXPECT_THROW(RecentObstacles{o}, std::invalid_argument) << name;
+  }
 }
 
 // The office's tables: a 5 cm top at 0.70-0.75 m shares its 0.2 m voxel with the air

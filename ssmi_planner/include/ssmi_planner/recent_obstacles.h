@@ -22,11 +22,24 @@ struct RecentObstaclesOptions {
   /// [m] points farther (horizontally) from the sensor are left to the map: their range
   /// noise is larger and the robot is not about to touch them.
   double max_range = 3.0;
+  /// [m] points nearer the sensor (in 3-D) are left out, as below a depth camera's
+  /// minimum range (0.2-0.5 m for the usual ones). Just before the lens the range noise
+  /// that pulls a floor point towards it lifts the point into the band: with the
+  /// Jackal's camera 0.3 m up, the band begins 0.05 m below the lens.
+  double min_range = 0.2;
   /// [s] a cell not seen again for this long is forgotten.
   double lifetime = 20.0;
   /// A cell counts once this many scans voted for it (one stray return does not block a
-  /// corridor).
+  /// corridor), each within vote_window of the one before.
   int min_scans = 2;
+  /// [s] votes of a cell that does not count yet are forgotten after this: a surface in
+  /// view is in every frame, a noise-lifted floor point is a rare event. A standing
+  /// robot's such points fall into the same few cells before its camera frame after
+  /// frame, where no floor point outvotes them, and over the lifetime two of them met in
+  /// one (test_obstacle_layer_office: a cell 1.56 m from any solid before a Jackal
+  /// standing 20 s, 1.28 m before a Husky; robot1 of team_multimaster_test stood blocked
+  /// at the team's start for 30 s).
+  double vote_window = 1.0;
   /// [m] edge of the cells points are kept in (finer than the map, so that a table's edge
   /// or a door jamb stays where it is).
   double cell_size = 0.05;
@@ -63,7 +76,7 @@ class RecentObstacles {
  private:
   struct Cell {
     double last_seen;  ///< stamp of the last scan with a point in the cell
-    int scans;         ///< scans with a point in the cell (one count per scan)
+    int scans;         ///< scans with a point in the cell (one count per scan), see vote_window
   };
   static uint64_t key(int32_t ix, int32_t iy) {
     return (static_cast<uint64_t>(static_cast<uint32_t>(ix)) << 32) | static_cast<uint32_t>(iy);

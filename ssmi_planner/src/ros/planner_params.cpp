@@ -98,8 +98,10 @@ RecentObstaclesOptions recentObstaclesOptionsFromRos(const ros::NodeHandle& nh) 
   nh.param("obstacle_min_z", o.min_z, o.min_z);
   nh.param("obstacle_max_z", o.max_z, o.max_z);
   nh.param("obstacle_max_range", o.max_range, o.max_range);
+  nh.param("obstacle_min_range", o.min_range, o.min_range);
   nh.param("obstacle_lifetime", o.lifetime, o.lifetime);
   nh.param("obstacle_min_scans", o.min_scans, o.min_scans);
+  nh.param("obstacle_vote_window", o.vote_window, o.vote_window);
   validateAsParams(o, "obstacle_");
   return o;
 }

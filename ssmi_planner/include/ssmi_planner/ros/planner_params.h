@@ -35,7 +35,8 @@ SensorPattern sensorPatternFromRos(const ros::NodeHandle& private_nh);
 PurePursuitOptions purePursuitOptionsFromRos(const ros::NodeHandle& private_nh);
 
 /// The follower's obstacle layer: ~obstacle_min_z, ~obstacle_max_z, ~obstacle_max_range,
-/// ~obstacle_lifetime, ~obstacle_min_scans (RecentObstaclesOptions without the prefix).
+/// ~obstacle_min_range, ~obstacle_lifetime, ~obstacle_min_scans, ~obstacle_vote_window
+/// (RecentObstaclesOptions without the prefix).
 RecentObstaclesOptions recentObstaclesOptionsFromRos(const ros::NodeHandle& private_nh);
 
 /// Alg. 4: ~mode ("exp2d" | "exp3d"), ~information_objective ("ssmi" | "fsmi"),
