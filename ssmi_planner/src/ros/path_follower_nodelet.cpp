@@ -77,10 +77,11 @@ class PathFollowerNodelet : public nodelet::Nodelet {
     timer_ = nh.createWallTimer(ros::WallDuration(1.0 / rate_), &PathFollowerNodelet::onControl, this);
     const RecentObstaclesOptions& o = recent_obstacles_.options();
     NODELET_INFO("path follower in '%s': lookahead %.2f m, up to %.2f m/s and %.2f rad/s, robot radius %.2f m; "
-                 "obstacles from '%s' %.2f..%.2f m above the base within %.1f m, kept %.0f s",
+                 "obstacles from '%s' %.2f..%.2f m above the base, no nearer than %.1f m to the sensor and within "
+                 "%.1f m of it horizontally, counted after %d scans within %.1f s of each other, kept %.0f s",
                  world_frame_.c_str(), pursuit_options_.lookahead, pursuit_options_.max_linear_speed,
                  pursuit_options_.max_angular_speed, grid_options_.robot_radius, cloud_sub_.getTopic().c_str(), o.min_z,
-                 o.max_z, o.max_range, o.lifetime);
+                 o.max_z, o.min_range, o.max_range, o.min_scans, o.vote_window, o.lifetime);
   }
 
   void readParams(ros::NodeHandle& pnh) {
