@@ -9,6 +9,7 @@
 #include <ros/ros.h>
 #include <rosgraph_msgs/Log.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <functional>
 #include <map>
@@ -58,6 +59,35 @@ class RosoutRecord {
     for (const rosgraph_msgs::Log& m : log_) n += matches(m);
     return n;
   }
+  /// The messages that satisfy `matches` stamped from `from` to `to` seconds after
+  /// `origin`, a line each ("  12.3 s WARN /node: message", the message cut at 200
+  /// characters), a message that repeats the one before it of its node left out; at most
+  /// `max_lines`, then how many more there were.
+  std::string summary(const std::function<bool(const rosgraph_msgs::Log&)>& matches, const ros::Time& origin,
+                      double from, double to, size_t max_lines) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    std::map<std::string, std::string> last_of_node;
+    std::string lines;
+    size_t shown = 0, more = 0;
+    for (const rosgraph_msgs::Log& m : log_) {
+      const double t = (m.header.stamp - origin).toSec();
+      if (t < from || t > to || !matches(m)) continue;
+      std::string& last = last_of_node[m.name];
+      if (m.msg == last) continue;
+      last = m.msg;
+      if (shown == max_lines) {
+        ++more;
+        continue;
+      }
+      ++shown;
+      char head[48];
+      std::snprintf(head, sizeof head, "  %6.1f s %s ", t, levelName(m.level));
+      lines += head + m.name + ": " + m.msg.substr(0, 200) + "\n";
+    }
+    if (more) lines += "  ... " + std::to_string(more) + " more\n";
+    return lines;
+  }
+
   /// Waits until every node the master lists as a /rosout publisher is connected to
   /// this record: a message logged before its node connected is not seen (/rosout is
   /// not latched), and a throttled one is not logged again.
@@ -98,6 +128,16 @@ class RosoutRecord {
   }
 
  private:
+  static const char* levelName(uint8_t level) {
+    switch (level) {
+      case rosgraph_msgs::Log::DEBUG: return "DEBUG";
+      case rosgraph_msgs::Log::INFO: return "INFO";
+      case rosgraph_msgs::Log::WARN: return "WARN";
+      case rosgraph_msgs::Log::ERROR: return "ERROR";
+      default: return "FATAL";
+    }
+  }
+
   std::mutex mutex_;
   std::vector<rosgraph_msgs::Log> log_;
   ros::Subscriber sub_;

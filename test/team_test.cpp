@@ -21,6 +21,7 @@
 #include <gtest/gtest.h>
 #include <roam/GetSemanticOctomap.h>
 #include <roam/SemanticOctomap.h>
+#include <rosgraph_msgs/Log.h>
 #include <ros/ros.h>
 #include <std_srvs/SetBool.h>
 
@@ -136,6 +137,7 @@ class Team : public ::testing::Test {
   }
 
   ros::NodeHandle nh_;
+  roam::test::RosoutRecord rosout_{nh_};
   roam::SemanticOcTreeOptions map_options_;
   std::map<std::string, TeamRobot> robots_;
   std::vector<ros::Subscriber> subs_;
@@ -169,6 +171,7 @@ TEST_F(Team, CoversMoreThanOneRobotAndAgreesMoreAtTheEnd) {
   ros::NodeHandle("~").getParam("explore_coverage_to", explore_to);
   std::optional<ros::WallTime> exploring_from, exploring_to;
   const ros::WallTime start = ros::WallTime::now();
+  const ros::Time log_origin = ros::Time::now();
   auto elapsed = [&] { return (ros::WallTime::now() - start).toSec(); };
   // Coverage as the mean of the samples within coverage_window / 2 of coverage_time: a
   // team map is published at each integration, so a single sample lags by up to a round.
@@ -223,12 +226,22 @@ TEST_F(Team, CoversMoreThanOneRobotAndAgreesMoreAtTheEnd) {
   }
   const double solo = coverage_sum["solo"] / coverage_samples;
   const ros::WallTime end_from = *paused_at, end_to = ros::WallTime::now();
+  const double from = coverage_time - coverage_window / 2, to = coverage_time + coverage_window / 2;
+  // What the team's nodes said up to the window's end, for a team slower than solo (a
+  // clean-clone CI run of 2026-12-23 stood at 0.61-0.66 from 62 to 95 s): warnings and
+  // the rounds' outcomes (rostest keeps no node logs).
+  const std::string team_log = rosout_.summary(
+      [](const rosgraph_msgs::Log& m) {
+        return m.name.rfind("/robot", 0) == 0 &&
+               (m.level >= rosgraph_msgs::Log::WARN || m.msg.find(" done: ") != std::string::npos);
+      },
+      log_origin, 0.0, to, 120);
   for (const std::string& id : kTeam) {
     const double team = coverage_sum[id] / coverage_samples;
-    const double from = coverage_time - coverage_window / 2, to = coverage_time + coverage_window / 2;
     std::printf("%s: coverage %.3f against solo's %.3f from %.0f to %.0f s\n", id.c_str(), team, solo, from, to);
     EXPECT_GT(team, solo) << id << "'s team map against the lone robot's map from " << from << " to " << to
-                          << " s; ground coverage of solo and robot1-3 over time:" << coverage_trace;
+                          << " s; ground coverage of solo and robot1-3 over time:" << coverage_trace
+                          << "\nthe team's warnings and rounds until " << to << " s:\n" << team_log;
     TeamRobot& r = robots_[id];
     std::lock_guard<std::mutex> lock(r.mutex);
     const double exploring = medianPhi(r.phi_per_integration, *exploring_from, *exploring_to),
