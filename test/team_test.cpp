@@ -228,7 +228,7 @@ TEST_F(Team, CoversMoreThanOneRobotAndAgreesMoreAtTheEnd) {
   const ros::WallTime end_from = *paused_at, end_to = ros::WallTime::now();
   const double from = coverage_time - coverage_window / 2, to = coverage_time + coverage_window / 2;
   // What the team's nodes said up to the window's end, for a team slower than solo (a
-  // clean-clone CI run of 2026-12-23 stood at 0.61-0.66 from 62 to 95 s): warnings and
+  // clean-clone CI run of 2026-12-23 stood at 0.58-0.66 from 62 to 95 s): warnings and
   // the rounds' outcomes (rostest keeps no node logs).
   const std::string team_log = rosout_.summary(
       [](const rosgraph_msgs::Log& m) {
