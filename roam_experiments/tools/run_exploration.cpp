@@ -28,7 +28,7 @@ using namespace roam::experiments;
 const char* kUsage = R"(run_exploration --classes FILE --csv FILE [options]
   --experiment NAME     written into every row (default "run")
   --world W             office (default) or village
-  --world-size M        [m] (default 12 office, 40 village)
+  --world-size M        [m] (default 12 office, 50 village as scripts/team; at 40 m seeds 0 and 3 have no room for every object)
   --world-seed N        procedural seed (default 0)
   --door-width M        [m] office doors (default 2.0, as scripts/explore)
   --starts N            random free start poses (default 3), drawn from the world seed
@@ -95,7 +95,7 @@ Args parse(int argc, char** argv) {
   if (a.sensor != "planar" && a.sensor != "camera") usage("--sensor must be planar or camera");
   if (a.palette != "multi" && a.palette != "binary") usage("--palette must be multi or binary");
   if (a.starts < 1 || a.methods.empty()) usage("--starts and --methods need at least one");
-  if (a.world_size == 0.0) a.world_size = a.world == "office" ? 12.0 : 40.0;
+  if (a.world_size == 0.0) a.world_size = a.world == "office" ? 12.0 : 50.0;
   return a;
 }
 
