@@ -12,6 +12,7 @@ add_library(roam_consensus
   src/map_rounds.cpp
   src/map_sender.cpp
   src/neighbour_map_buffer.cpp
+  src/team_mean_map.cpp
   src/team_plan.cpp
   src/fov_overlap.cpp
   src/team_plan_consensus.cpp

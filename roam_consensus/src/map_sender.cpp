@@ -17,14 +17,17 @@ MapSender::MapSender(const SemanticOcTreeOptions& map, const MapSenderOptions& o
   options.validate();
 }
 
-MapMessage MapSender::encode(const SemanticOcTree& map) {
+MapMessage MapSender::encode(const SemanticOcTree& map, const TeamMeanMap* prediction) {
   MapMessage m;
   m.version = ++version_;
   const bool periodic = options_.full_period > 0 && (m.version - 1) % options_.full_period == 0;
-  if (full_next_ || m.version == 1 || periodic) reference_.clear();
+  const bool full = full_next_ || m.version == 1 || periodic;
+  if (full) reference_.clear();
+  else if (prediction) prediction->writeTo(reference_);
   full_next_ = false;
   m.payload = MapCodec::encodeDelta(map, reference_, options_.delta, options_.encode);
   m.delta = MapCodec::isDelta(m.payload);
+  m.predicted = m.delta && prediction != nullptr;
   return m;
 }
 

@@ -10,22 +10,36 @@ NeighbourMapBuffer::NeighbourMapBuffer(const SemanticOcTreeOptions& map, const M
   map.validate();
 }
 
-void NeighbourMapBuffer::receive(int neighbour, uint64_t version, int64_t round, const uint8_t* data, size_t size) {
+void NeighbourMapBuffer::receive(int neighbour, uint64_t version, int64_t round, const uint8_t* data, size_t size,
+                                 bool predicted) {
   const MapCodec::Decoded decoded = MapCodec::decode(data, size, limits_);
   auto it = neighbours_.find(neighbour);
-  if (decoded.delta && (it == neighbours_.end() || it->second.version + 1 != version)) {
-    const std::string known = it == neighbours_.end() ? "none" : std::to_string(it->second.version);
+  const auto drop = [&](const std::string& why) {
     if (it != neighbours_.end()) neighbours_.erase(it);
     awaiting_full_.insert(neighbour);
     throw std::runtime_error("NeighbourMapBuffer: delta " + std::to_string(version) + " of robot " +
-                             std::to_string(neighbour) + " without its base version (have " + known +
-                             "); waiting for a full map");
-  }
+                             std::to_string(neighbour) + " " + why + "; waiting for a full map");
+  };
+  if (decoded.delta && (it == neighbours_.end() || it->second.version + 1 != version))
+    drop("without its base version (have " + (it == neighbours_.end() ? "none" : std::to_string(it->second.version)) +
+         ")");
+  predicted = predicted && decoded.delta;
+  // The mean holds the neighbour's message before this one only if that message was of
+  // the mean's round (a late one was left out of it).
+  if (predicted && !(round_mean_ && round_mean_->round() + 1 == round && it->second.round == round_mean_->round()))
+    drop("against the team's mean map of round " + std::to_string(round - 1) + ", which this robot does not hold");
   if (it == neighbours_.end()) {
     Neighbour n;
     n.map = std::make_unique<SemanticOcTree>(options_);
     MapCodec::apply(decoded, *n.map);  // throws before inserting
     it = neighbours_.emplace(neighbour, std::move(n)).first;
+  } else if (predicted) {
+    // Undecodable payloads threw in decode(); apply() checks the parameters before it
+    // writes, so the copy is only replaced by a delta that applies.
+    auto map = std::make_unique<SemanticOcTree>(options_);
+    round_mean_->writeTo(*map);
+    MapCodec::apply(decoded, *map);
+    it->second.map = std::move(map);
   } else {
     MapCodec::apply(decoded, *it->second.map);
   }

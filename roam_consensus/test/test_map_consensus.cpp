@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <memory>
 #include <random>
+#include <tuple>
 
 #include "consensus_test_maps.h"
 #include "roam_consensus/map_consensus.h"
@@ -12,6 +13,7 @@
 #include "roam_consensus/map_objective.h"
 #include "roam_consensus/map_sender.h"
 #include "roam_consensus/neighbour_map_buffer.h"
+#include "roam_consensus/team_mean_map.h"
 
 namespace roam {
 namespace {
@@ -64,13 +66,19 @@ struct Team {
 };
 
 /// A team whose maps go through the real link: MapSender deltas into NeighbourMapBuffers.
+/// With `predicted` (the full graph), as roam/Consensus sends them there: after each
+/// integration every robot computes the team's mean map of the round from what it holds,
+/// and its next delta is against it.
 struct LinkedTeam {
   Team team;
+  bool predicted;
   std::vector<std::unique_ptr<MapSender>> senders;
   std::vector<std::unique_ptr<NeighbourMapBuffer>> buffers;
+  std::vector<std::shared_ptr<const TeamMeanMap>> means;  ///< each robot's own
+  size_t bytes = 0;                                       ///< all payloads sent
 
-  LinkedTeam(const CommunicationGraph& g, const MapConsensusOptions& options, int stored = 3)
-      : team(g, options, stored) {
+  LinkedTeam(const CommunicationGraph& g, const MapConsensusOptions& options, int stored = 3, bool predict = false)
+      : team(g, options, stored), predicted(predict), means(g.size()) {
     for (int i = 0; i < g.size(); ++i) {
       senders.push_back(std::make_unique<MapSender>(team.map_options));
       buffers.push_back(std::make_unique<NeighbourMapBuffer>(team.map_options));
@@ -81,16 +89,36 @@ struct LinkedTeam {
     size_t largest = 0;
     for (int i = 0; i < team.graph.size(); ++i) {
       team.consensus[i].exchangedMap(*team.own[i], *team.exchanged[i]);
-      const MapMessage m = senders[i]->encode(*team.exchanged[i]);
+      const bool against_mean = means[i] && means[i]->round() + 1 == round;
+      const MapMessage m = senders[i]->encode(*team.exchanged[i], against_mean ? means[i].get() : nullptr);
       largest = std::max(largest, m.payload.size());
-      for (int j : team.graph.neighbours(i)) buffers[j]->receive(i, m.version, round, m.payload.data(), m.payload.size());
+      bytes += m.payload.size();
+      for (int j : team.graph.neighbours(i))
+        buffers[j]->receive(i, m.version, round, m.payload.data(), m.payload.size(), m.predicted);
     }
     return largest;
   }
   /// Every robot integrates its neighbours' maps of `round` with the one it sent.
   void integrate(int round) {
+    for (int i = 0; i < team.graph.size(); ++i) {
+      const std::vector<NeighbourMap> maps = buffers[i]->takeRound(round).maps;
+      team.consensus[i].integrate(*team.own[i], senders[i]->receiversCopy(), maps);
+      if (!predicted) continue;
+      std::vector<const SemanticOcTree*> all(team.graph.size(), nullptr);
+      all[i] = &senders[i]->receiversCopy();
+      for (const NeighbourMap& m : maps) all[m.robot] = m.map;
+      means[i] = std::make_shared<const TeamMeanMap>(round, all, team.map_options);
+      buffers[i]->setRoundMean(means[i]);
+    }
+  }
+  /// The largest difference between a robot's map as a neighbour holds it and as the
+  /// robot's sender says its receivers hold it.
+  double copyError() const {
+    double worst = 0.0;
     for (int i = 0; i < team.graph.size(); ++i)
-      team.consensus[i].integrate(*team.own[i], senders[i]->receiversCopy(), buffers[i]->takeRound(round).maps);
+      for (int j : team.graph.neighbours(i))
+        worst = std::max(worst, compareMaps(*buffers[j]->map(i), senders[i]->receiversCopy()).max_abs);
+    return worst;
   }
 };
 
@@ -291,6 +319,59 @@ TEST(MapConsensus, RoundedMessagesComeToRestNearTheCentralisedMap) {
     const double error = compareMaps(map, *expected).max_abs;
     RecordProperty("error_robot" + std::to_string(i), std::to_string(error));
     EXPECT_LE(error, bound) << "robot " << i;
+  }
+}
+
+TEST(MapConsensus, PredictedDeltasLeaveOutTheRelaysAndEndWhereThePlainOnesDo) {
+  // Three robots on the full graph, each mapping its own strip for 15 rounds, then
+  // nothing new: the same run with deltas against the last message and against the
+  // round's team mean. Every copy a neighbour holds must be the sender's receivers' copy
+  // exactly (the means agree float for float), the predicted run must send far less (a
+  // robot's delta no longer repeats what its neighbours sent the round before), and both
+  // must come to rest at the same team maps. K_s = K: within what the rounding and
+  // min_change leave out of h_0 + the sum of the evidence; K_s = 3 of 5 classes (the
+  // truncation loses the weakest classes' differences): far closer to each other than
+  // to that sum.
+  for (const int stored : {3, 5}) {
+    SCOPED_TRACE("K_s " + std::to_string(stored));
+    const CommunicationGraph full = CommunicationGraph::make(Topology::kFull, 3);
+    LinkedTeam plain(full, MapConsensusOptions(), stored), predicted(full, MapConsensusOptions(), stored, true);
+    size_t relays_plain = 0, relays_predicted = 0, resting = 0;
+    for (int round = 0; round < 40; ++round) {
+      const size_t largest_plain = plain.send(round), largest = predicted.send(round);
+      ASSERT_EQ(predicted.copyError(), 0.0) << "round " << round;
+      // Round 16: the last evidence (observed in round 14) went out in round 15 and was
+      // integrated; what is left to send is the step's relay of it.
+      if (round == 16) std::tie(relays_plain, relays_predicted) = std::make_pair(largest_plain, largest);
+      if (round >= 25) resting = std::max(resting, largest);
+      if (round < 15)
+        for (LinkedTeam* t : {&plain, &predicted})
+          for (int i = 0; i < 3; ++i)
+            t->team.observe(i, 1.0 * i + 0.2 * round, 0.0, 1.0 * i + 0.2 * round + 1.4, 1.4, 400 + 3 * round + i);
+      plain.integrate(round);
+      predicted.integrate(round);
+    }
+    RecordProperty("bytes_plain_ks" + std::to_string(stored), std::to_string(plain.bytes));
+    RecordProperty("bytes_predicted_ks" + std::to_string(stored), std::to_string(predicted.bytes));
+    EXPECT_LT(predicted.bytes, 0.7 * plain.bytes);
+    EXPECT_GT(relays_plain, 1000u);
+    EXPECT_LT(relays_predicted, 100u);
+    EXPECT_LT(resting, 100u);
+    const MapSenderOptions sending;
+    const double band = 3 * (1.5 * MapConsensusOptions().log_odds_step + sending.delta.min_change);
+    const auto central = summedEvidence(plain.team);
+    for (int i = 0; i < 3; ++i) {
+      SemanticOcTree a(plain.team.map_options), b(plain.team.map_options);
+      plain.team.consensus[i].teamMap(*plain.team.own[i], a);
+      predicted.team.consensus[i].teamMap(*predicted.team.own[i], b);
+      if (stored == 5) {
+        EXPECT_LE(compareMaps(a, b).max_abs, 2 * band) << "robot " << i;
+        EXPECT_LE(compareMaps(b, *central).max_abs, band) << "robot " << i;
+      } else {
+        EXPECT_LT(compareMaps(a, b).squared, 0.01 * compareMaps(a, *central).squared) << "robot " << i;
+        EXPECT_LT(compareMaps(b, *central).squared, 1.01 * compareMaps(a, *central).squared) << "robot " << i;
+      }
+    }
   }
 }
 

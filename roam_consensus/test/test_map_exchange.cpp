@@ -13,6 +13,7 @@
 #include "roam_consensus/map_rounds.h"
 #include "roam_consensus/map_sender.h"
 #include "roam_consensus/neighbour_map_buffer.h"
+#include "roam_consensus/team_mean_map.h"
 
 namespace roam {
 namespace {
@@ -231,6 +232,101 @@ TEST(MapLink, AMissedDeltaWaitsForTheNextFullMap) {
   buffer.receive(1, again.version, 0, again.payload.data(), again.payload.size());
   // A full map: every log-odds to the nearest step.
   EXPECT_LE(compareMaps(*buffer.map(1), map).max_abs, options.encode.log_odds_step / 2 + 1e-6);
+}
+
+TEST(TeamMeanMap, IsTheMeanOfEveryMapWithThePriorWhereOneKnowsNothing) {
+  // Three overlapping maps and one apart; brute force per voxel of the union: the mean
+  // of the expanded vectors (h_0 where a map has no leaf), truncated to K_s.
+  const SemanticOcTreeOptions o = test_maps::mapOptions();
+  const auto a = observedMap(1, 0.0), b = observedMap(2, 1.0), c = observedMap(3, 1.6), d = observedMap(4, 6.0);
+  const std::vector<const SemanticOcTree*> maps{a.get(), b.get(), c.get(), d.get()};
+  const TeamMeanMap mean(7, maps, o);
+  EXPECT_EQ(mean.round(), 7);
+  SemanticOcTree out(o);
+  mean.writeTo(out);
+  const LogOddsExpansion expansion(o.palette, o.num_stored_classes);
+  const int K = expansion.numClasses();
+  std::vector<float> prior(K), h(K), mean_h(K);
+  std::vector<double> sum(K);
+  expansion.expand(out.prior(), prior.data());
+  size_t checked = 0;
+  for (const SemanticOcTree* m : maps) {
+    for (auto it = m->begin_leafs(16), end = m->end_leafs(); it != end; ++it) {
+      const octomap::OcTreeKey key = it.getKey();
+      std::fill(sum.begin(), sum.end(), 0.0);
+      for (const SemanticOcTree* other : maps) {
+        const SemanticOcTreeNode* node = other->search(key);
+        if (node) expansion.expand(node->semantics(), h.data());
+        for (int k = 0; k < K; ++k) sum[k] += node ? h[k] : prior[k];
+      }
+      for (int k = 0; k < K; ++k) mean_h[k] = static_cast<float>(sum[k] / 4.0);
+      const SemanticOcTreeNode* got = out.search(key);
+      ASSERT_NE(got, nullptr);
+      ASSERT_LE(maxLogOddsDifference(got->semantics(), expansion.truncate(mean_h.data()), K), 1e-5f)
+          << "voxel " << key[0] << " " << key[1] << " " << key[2];
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 1000u);
+  // Nothing outside the union.
+  EXPECT_EQ(out.search(out.coordToKey(20.0, 20.0, 0.5)), nullptr);
+  EXPECT_THROW(TeamMeanMap(0, {}, o), std::invalid_argument);
+  EXPECT_THROW(TeamMeanMap(0, {a.get(), nullptr}, o), std::invalid_argument);
+  SemanticOcTreeOptions other = o;
+  other.resolution = 0.1;
+  const SemanticOcTree foreign(other);
+  EXPECT_THROW(TeamMeanMap(0, {a.get(), &foreign}, o), std::invalid_argument);
+  SemanticOcTree foreign_out(other);
+  EXPECT_THROW(mean.writeTo(foreign_out), std::invalid_argument);
+}
+
+TEST(MapLink, APredictedDeltaNeedsTheMeanOfTheRoundBefore) {
+  // Robot 1 sends a full map for round 3, then a delta against the team's mean map of
+  // round 3 for round 4. A receiver with that mean rebuilds robot 1's copy exactly; one
+  // without it, with the mean of another round, or whose last map of robot 1 was not of
+  // the mean's round (it came late, the mean left it out) asks for a full map.
+  const SemanticOcTreeOptions o = test_maps::mapOptions();
+  MapSender sender(o);
+  const auto first = observedMap(5, 0.0), neighbour = observedMap(6, 1.0);
+  const MapMessage full = sender.encode(*first);
+  auto mean = std::make_shared<const TeamMeanMap>(3, std::vector<const SemanticOcTree*>{&sender.receiversCopy(),
+                                                                                          neighbour.get()}, o);
+  SemanticOcTree later(o);
+  test_maps::apply(test_maps::observeBox(later, 0.0, 0.0, 2.0, 2.0, 5), later);
+  test_maps::apply(test_maps::observeBox(later, 2.0, 0.0, 3.0, 2.0, 9), later);
+  const MapMessage delta = sender.encode(later, mean.get());
+  ASSERT_TRUE(delta.delta);
+  ASSERT_TRUE(delta.predicted);
+  const auto receive = [&](NeighbourMapBuffer& buffer, int64_t full_round, bool predicted) {
+    buffer.receive(1, full.version, full_round, full.payload.data(), full.payload.size());
+    buffer.receive(1, delta.version, 4, delta.payload.data(), delta.payload.size(), predicted);
+  };
+  NeighbourMapBuffer with(o);
+  with.setRoundMean(mean);
+  receive(with, 3, true);
+  EXPECT_EQ(compareMaps(*with.map(1), sender.receiversCopy()).max_abs, 0.0);
+  EXPECT_LE(compareMaps(*with.map(1), later).max_abs, 0.01 + 1e-6);
+  // The same delta read as one against robot 1's last message is wrong where the mean
+  // and that message differ: the flag matters.
+  NeighbourMapBuffer unflagged(o);
+  unflagged.setRoundMean(mean);
+  receive(unflagged, 3, false);
+  EXPECT_GT(compareMaps(*unflagged.map(1), sender.receiversCopy()).max_abs, 0.1);
+
+  NeighbourMapBuffer without(o), other_round(o), late(o);
+  other_round.setRoundMean(std::make_shared<const TeamMeanMap>(
+      2, std::vector<const SemanticOcTree*>{&sender.receiversCopy(), neighbour.get()}, o));
+  late.setRoundMean(mean);
+  for (auto [buffer, full_round] : {std::make_pair(&without, 3), std::make_pair(&other_round, 3),
+                                    std::make_pair(&late, 2)}) {
+    EXPECT_THROW(receive(*buffer, full_round, true), std::runtime_error);
+    EXPECT_EQ(buffer->map(1), nullptr);
+    EXPECT_EQ(buffer->awaitingFullMap(), std::vector<int>{1});
+  }
+  // A full message that says it is predicted is a full message.
+  NeighbourMapBuffer flagged_full(o);
+  flagged_full.receive(1, full.version, 3, full.payload.data(), full.payload.size(), true);
+  EXPECT_LE(compareMaps(*flagged_full.map(1), *first).max_abs, kMapMessageLogOddsStep / 2 + 1e-6);
 }
 
 TEST(MapLink, WithoutAPeriodOnlyTheFirstMapAndThoseAfterARestartAreFull) {

@@ -15,6 +15,10 @@ uint8 num_stored_classes
 string codec
 # false: data holds the full map; true: only the voxels changed since a previous version.
 bool is_delta
+# roam/Consensus on a complete team graph: the delta is against the mean of every robot's
+# map of the round before (roam_consensus TeamMeanMap), not against the sender's previous
+# version alone (which the receiver must still hold). false for full maps.
+bool is_predicted
 # The body size the payload's codec header declares (its size after decompression);
 # receivers drop a message where the two differ.
 uint32 uncompressed_size

@@ -13,6 +13,7 @@
 #include "roam_consensus/ledger.h"
 #include "roam_consensus/map_sender.h"
 #include "roam_consensus/ros/consensus_messages.h"
+#include "roam_consensus/team_mean_map.h"
 #include "ros_bytes.h"
 #include "semantic_octomap/map_codec.h"
 #include "semantic_octomap/ros/cloud_conversion.h"
@@ -66,6 +67,12 @@ void writeTeamSeeds(const std::string& dir) {
   raw_sender.encode(*map);
   write(dir + "/map_delta/delta_raw.bin",
         roam::fuzz::toBytes(roam::mapToMsg(raw_sender.encode(*later), map->options(), peer)));
+  // Version 2 against a team's mean map of the round before (on the full graph).
+  roam::MapSender predicting(map->options(), node.sender);
+  predicting.encode(*map);
+  const roam::TeamMeanMap mean(-1, {&predicting.receiversCopy(), later.get()}, map->options());
+  write(dir + "/map_delta/delta_predicted.bin",
+        roam::fuzz::toBytes(roam::mapToMsg(predicting.encode(*later, &mean), map->options(), peer)));
 
   roam::TeamPlan plan = roam::fuzz::initialPlan();
   plan.pose(roam::fuzz::kPeer, 0).translation().x() += 0.5;  // the peer's first iteration moved a pose

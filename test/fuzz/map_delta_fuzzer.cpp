@@ -1,21 +1,25 @@
 // libFuzzer target: a peer's map message as roam/Consensus takes it in (onPeerMap,
 // then onMapIntegrate), from the bytes of a serialized roam/SemanticOctomap: the
 // message gate, checkMapMessage, the round of its stamp, NeighbourMapBuffer::receive onto
-// the peer's copy (a delta of version 2 applies to the version 1 the robot holds, both of
-// the message's round) and one MapConsensus integration of that round with the team map. A message the gate admits is either refused with
+// the peer's copy (a delta of version 2 applies to the version 1 the robot holds, of the
+// round before the message's; a predicted one to the team's mean map of that round, the
+// robot's own map and that version 1) and one MapConsensus integration of that round with the team map. A message the gate admits is either refused with
 // std::runtime_error or integrated, without a crash, a sanitizer report or another
 // exception. Built and run by scripts/fuzz.
 #include <roam/SemanticOctomap.h>
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <stdexcept>
+#include <vector>
 
 #include "fixtures.h"
 #include "roam_consensus/map_consensus.h"
 #include "roam_consensus/neighbour_map_buffer.h"
 #include "roam_consensus/ros/consensus_messages.h"
+#include "roam_consensus/team_mean_map.h"
 #include "ros_bytes.h"
 
 namespace {
@@ -50,8 +54,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   try {
     roam::checkMapMessage(msg, options);
     round = roam::mapRoundFromMsg(msg, rounds);
-    received.receive(*sender, base.version, round, base.payload.data(), base.payload.size());
-    received.receive(*sender, msg.map_version, round, msg.data.data(), msg.data.size());
+    received.receive(*sender, base.version, round - 1, base.payload.data(), base.payload.size());
+    received.setRoundMean(std::make_shared<const roam::TeamMeanMap>(
+        round - 1, std::vector<const roam::SemanticOcTree*>{&own(), received.map(*sender)}, options));
+    received.receive(*sender, msg.map_version, round, msg.data.data(), msg.data.size(), msg.is_predicted);
   } catch (const std::runtime_error&) {
     return 0;
   }

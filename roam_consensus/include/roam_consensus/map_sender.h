@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "roam_consensus/team_mean_map.h"
 #include "semantic_octomap/map_codec.h"
 
 namespace roam {
@@ -38,6 +39,9 @@ struct MapSenderOptions {
 struct MapMessage {
   uint64_t version = 0;  ///< map_version: 1, 2, ... per sender; a delta refers to version - 1
   bool delta = false;
+  /// A delta against the team's mean map of the round before (TeamMeanMap), not
+  /// against the sender's message before.
+  bool predicted = false;
   std::vector<uint8_t> payload;  ///< data, codec MapCodec::kName
 };
 
@@ -53,7 +57,10 @@ class MapSender {
   MapSender(const SemanticOcTreeOptions& map, const MapSenderOptions& options = {});
 
   /// `map` must have the parameters given at construction (std::invalid_argument).
-  MapMessage encode(const SemanticOcTree& map);
+  /// `prediction`: the team's mean map of the round before, which every receiver holds
+  /// as well: a delta then refers to it instead of to the receivers' copy of the last
+  /// message (MapMessage::predicted); a full message ignores it.
+  MapMessage encode(const SemanticOcTree& map, const TeamMeanMap* prediction = nullptr);
   /// The next message is full (a neighbour joined, a link came back). Until then
   /// receiversCopy() stays what the last message left.
   void restart() { full_next_ = true; }

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "roam_consensus/map_consensus.h"
+#include "roam_consensus/team_mean_map.h"
 #include "semantic_octomap/map_codec.h"
 
 namespace roam {
@@ -22,11 +23,19 @@ class NeighbourMapBuffer {
  public:
   explicit NeighbourMapBuffer(const SemanticOcTreeOptions& map, const MapDecodeLimits& limits = {});
 
-  /// A MapSender message of `neighbour`, sent for `round`. Throws std::runtime_error,
-  /// leaving the copy as it was, for an undecodable payload or one of other map
-  /// parameters; for a delta without the version before it (none yet, or one missed)
-  /// it drops the copy and throws, and the neighbour counts again from its next full map.
-  void receive(int neighbour, uint64_t version, int64_t round, const uint8_t* data, size_t size);
+  /// A MapSender message of `neighbour`, sent for `round`; `predicted`: a delta against
+  /// the team's mean map of round - 1 (MapMessage::predicted, setRoundMean). Throws
+  /// std::runtime_error, leaving the copy as it was, for an undecodable payload or one
+  /// of other map parameters; for a delta without the version before it (none yet, or
+  /// one missed), or a predicted one without that round's mean (this robot did not have
+  /// every robot's map of it), it drops the copy and throws, and the neighbour counts
+  /// again from its next full map.
+  void receive(int neighbour, uint64_t version, int64_t round, const uint8_t* data, size_t size,
+               bool predicted = false);
+
+  /// The team's mean map of a round, the base of the predicted deltas of the next
+  /// (replaces the one before; nullptr: none, as after a round without every robot).
+  void setRoundMean(std::shared_ptr<const TeamMeanMap> mean) { round_mean_ = std::move(mean); }
 
   struct RoundMaps {
     /// The neighbours whose newest message is of the round, ascending, with their maps
@@ -62,6 +71,7 @@ class NeighbourMapBuffer {
   MapDecodeLimits limits_;
   std::map<int, Neighbour> neighbours_;
   std::set<int> awaiting_full_;
+  std::shared_ptr<const TeamMeanMap> round_mean_;
 };
 
 }  // namespace roam

@@ -84,7 +84,9 @@ std::vector<LedgerEntry> ledgerFromMsg(const roam::LedgerMessage& msg, int robot
 
 roam::SemanticOctomap mapToMsg(const MapMessage& map, const SemanticOcTreeOptions& options,
                                const std::string& robot_id) {
-  return mapMessage(map.payload, options, robot_id, map.version);
+  roam::SemanticOctomap msg = mapMessage(map.payload, options, robot_id, map.version);
+  msg.is_predicted = map.predicted;
+  return msg;
 }
 
 roam::SemanticOctomap mapToMsg(const MapMessage& map, const SemanticOcTreeOptions& options,

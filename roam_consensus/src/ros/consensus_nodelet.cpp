@@ -45,6 +45,7 @@
 #include "roam_consensus/neighbour_map_buffer.h"
 #include "roam_consensus/ros/consensus_messages.h"
 #include "roam_consensus/ros/consensus_params.h"
+#include "roam_consensus/team_mean_map.h"
 #include "roam_consensus/viewpoint_gradient.h"
 #include "semantic_octomap/grid_projection.h"
 #include "semantic_octomap/map_codec.h"
@@ -100,6 +101,11 @@ class ConsensusNodelet : public nodelet::Nodelet {
     gate_ = std::make_unique<MessageGate>(options_.robots, options_.self);
     consensus_ = std::make_unique<MapConsensus>(options_.map, map_options_, graph, options_.self);
     sender_ = std::make_unique<MapSender>(map_options_, options_.sender);
+    bool complete = true;
+    for (int i = 0; i < team_size; ++i)
+      for (int j = i + 1; j < team_size; ++j) complete = complete && graph.adjacent(i, j);
+    // TeamMeanMap is line 4's result only there (Metropolis A_ij = 1/|V| for all j).
+    predict_ = options_.predicted_deltas && complete && options_.map.consensus_step == 1.0;
     rounds_ = std::make_unique<MapRounds>(options_.map_publish_period, options_.map_integrate_delay);
     MapDecodeLimits decode_limits;
     decode_limits.max_body_bytes = options_.max_map_decoded_bytes;
@@ -152,10 +158,14 @@ class ConsensusNodelet : public nodelet::Nodelet {
                                           &ConsensusNodelet::onPlanIteration, this);
     stats_timer_ = nh.createWallTimer(ros::WallDuration(1.0), &ConsensusNodelet::onStats, this);
     NODELET_INFO("consensus of '%s' (robot %d of %d, %zu neighbours): mode %s, eps_m %.3g, eps_p %.3g, "
-                 "gamma_q %.3g, k_p %d, T %d; team map '%s'",
+                 "gamma_q %.3g, k_p %d, T %d; team map '%s'; map deltas against %s",
                  options_.robot_id.c_str(), options_.self, team_size, graph.neighbours(options_.self).size(),
                  modeName().c_str(), options_.map.consensus_step, options_.plan.consensus_step,
-                 options_.plan.overlap_weight, options_.plan.iterations, options_.horizon, team_map_name_.c_str());
+                 options_.plan.overlap_weight, options_.plan.iterations, options_.horizon, team_map_name_.c_str(),
+                 predict_ ? "the team's mean map of the round before (~map_predicted_deltas)"
+                 : options_.predicted_deltas ? "the last message (the team mean predicts the step only on the full "
+                                               "graph with eps_m = 1)"
+                                             : "the last message (~map_predicted_deltas false)");
   }
 
   std::string modeName() const {
@@ -275,7 +285,7 @@ class ConsensusNodelet : public nodelet::Nodelet {
     receive("map", topic_robot, msg, options_.max_map_bytes, [&](int j) {
       checkMapMessage(msg, map_options_);
       const int64_t round = mapRoundFromMsg(msg, *rounds_);
-      received_->receive(j, msg.map_version, round, msg.data.data(), msg.data.size());
+      received_->receive(j, msg.map_version, round, msg.data.data(), msg.data.size(), msg.is_predicted);
     });
   }
 
@@ -321,7 +331,9 @@ class ConsensusNodelet : public nodelet::Nodelet {
     const std::shared_ptr<const SharedSemanticMap> own = own_map_->map();
     if (!own || !aligned_) return;
     own->read([&](const SemanticOcTree& tree) { consensus_->exchangedMap(tree, *exchanged_); });
-    const MapMessage encoded = sender_->encode(*exchanged_);
+    const bool predicted = round_mean_ && round_mean_->round() + 1 == round;
+    const MapMessage encoded = sender_->encode(*exchanged_, predicted ? round_mean_.get() : nullptr);
+    predicted_maps_sent_ += encoded.predicted;
     roam::SemanticOctomap msg = mapToMsg(encoded, map_options_, options_.robot_id, *rounds_, round);
     msg.header.frame_id = options_.world_frame;
     meter_->sent(wireBytes(msg), "map");
@@ -358,8 +370,11 @@ class ConsensusNodelet : public nodelet::Nodelet {
       });
       integrate_ms_ = (ros::WallTime::now() - start).toSec() * 1e3;
       for (const auto& [j, phi] : result.discrepancy) phi_[j] = Discrepancy{phi, clock()};
+      updateRoundMean(round, maps.maps);
     } catch (const std::invalid_argument& e) {
       NODELET_ERROR("map integration failed, the team map stays: %s", e.what());
+      round_mean_.reset();
+      received_->setRoundMean(nullptr);
       return;
     }
     if (team_map_pub_.getNumSubscribers() == 0) return;
@@ -372,6 +387,21 @@ class ConsensusNodelet : public nodelet::Nodelet {
     msg.header.stamp = ros::Time::now();
     msg.header.frame_id = options_.world_frame;
     team_map_pub_.publish(msg);
+  }
+
+  /// The base of the next round's predicted deltas, ours and our neighbours': the mean
+  /// of every robot's map of this round, when this robot holds them all.
+  void updateRoundMean(int64_t round, const std::vector<NeighbourMap>& maps) {
+    round_mean_.reset();
+    if (predict_ && sent_round_ == round && static_cast<int>(maps.size()) == teamSize() - 1) {
+      const ros::WallTime start = ros::WallTime::now();
+      std::vector<const SemanticOcTree*> team(teamSize(), nullptr);
+      team[options_.self] = &sender_->receiversCopy();
+      for (const NeighbourMap& m : maps) team[m.robot] = m.map;
+      round_mean_ = std::make_shared<const TeamMeanMap>(round, team, map_options_);
+      mean_ms_ = (ros::WallTime::now() - start).toSec() * 1e3;
+    }
+    received_->setRoundMean(round_mean_);
   }
 
   // --- ledger and planning rounds (Alg. 8, Alg. 7) --------------------------------------
@@ -590,6 +620,8 @@ class ConsensusNodelet : public nodelet::Nodelet {
     add("map_integrate_ms", std::to_string(integrate_ms_));
     add("maps_of_other_rounds", std::to_string(maps_of_other_rounds_));
     add("full_map_requests", std::to_string(full_map_requests_));
+    add("map_messages_predicted", std::to_string(predicted_maps_sent_));
+    add("map_mean_ms", std::to_string(mean_ms_));
     add("bytes_sent", std::to_string(meter_->sentBytes()));
     add("bytes_received", std::to_string(meter_->receivedBytes()));
     add("bytes_sent_per_s", std::to_string(meter_->sentPerSecond(now)));
@@ -650,6 +682,11 @@ class ConsensusNodelet : public nodelet::Nodelet {
   std::optional<int64_t> sent_round_;   ///< the last round this robot sent its map for
   uint64_t maps_of_other_rounds_ = 0;  ///< neighbour maps left out: they missed their round
   uint64_t full_map_requests_ = 0;     ///< neighbours' requests for a full map honoured
+  uint64_t predicted_maps_sent_ = 0;   ///< map messages sent as deltas against the round's team mean
+  bool predict_ = false;               ///< ~map_predicted_deltas, on the complete graph with eps_m = 1
+  /// The team's mean map of the last round that held every robot's map (TeamMeanMap).
+  std::shared_ptr<const TeamMeanMap> round_mean_;
+  double mean_ms_ = 0.0;               ///< computing the last round's mean
   double full_map_requests_ignored_until_ = 0.0;  ///< [s, clock()] the round of our last full map is integrated
   std::optional<ros::Time> last_path_stamp_;
   std::unique_ptr<RowProgress> row_progress_;

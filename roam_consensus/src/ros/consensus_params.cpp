@@ -81,6 +81,7 @@ void readMapConsensus(const ros::NodeHandle& nh, ConsensusNodeOptions& o) {
       static_cast<float>(nonNegativeParam(nh, "map_log_odds_step", o.sender.encode.log_odds_step));
   validated(o.sender, "map_log_odds_step");
   o.map.log_odds_step = o.sender.encode.log_odds_step;
+  nh.param("map_predicted_deltas", o.predicted_deltas, o.predicted_deltas);
 }
 
 void readPlanning(const ros::NodeHandle& nh, ConsensusNodeOptions& o) {

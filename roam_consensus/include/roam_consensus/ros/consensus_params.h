@@ -28,6 +28,11 @@ struct ConsensusNodeOptions {
   PlanningMode mode = PlanningMode::kCollaborative;
   MapConsensusOptions map;
   MapSenderOptions sender;
+  /// ~map_predicted_deltas: on the complete graph with eps_m = 1 every map message after
+  /// a round that held every robot's map is a delta against the team's mean map of that
+  /// round (TeamMeanMap), which leaves out the neighbours' news the consensus step relays;
+  /// on other graphs, or eps_m < 1, the deltas are against the last message as before.
+  bool predicted_deltas = true;
   TeamPlanOptions plan;  ///< with the mode applied
   LedgerOptions ledger;
   int horizon = 5;                     ///< T
@@ -66,6 +71,7 @@ struct ConsensusNodeOptions {
 
 /// Reads and checks ~robots (or ~team), ~robot_id, ~topology, ~mode, ~map_local_step,
 /// ~map_consensus_step, ~map_gradient_step, ~map_min_change, ~map_full_period, ~map_log_odds_step,
+/// ~map_predicted_deltas,
 /// ~plan_consensus_step, ~plan_gradient_step, ~overlap_weight, ~overlap_distance,
 /// ~gamma, ~plan_iterations, ~plan_max_step, ~horizon, ~ready_fraction,
 /// ~silence_timeout, ~map_publish_period, ~map_integrate_delay, ~plan_publish_period,
