@@ -64,6 +64,11 @@ target_include_directories(roam_consensus_ros PUBLIC ${catkin_INCLUDE_DIRS})
 target_link_libraries(roam_consensus_ros PUBLIC roam_consensus roam_semantic_octomap_ros ${catkin_LIBRARIES})
 add_dependencies(roam_consensus_ros ${roam_EXPORTED_TARGETS})
 
+if(CATKIN_ENABLE_TESTING)
+  catkin_add_gtest(test_consensus_messages test/test_consensus_messages.cpp)
+  target_link_libraries(test_consensus_messages roam_consensus_ros GTest::gtest_main)
+endif()
+
 add_library(roam_consensus_nodelets src/ros/consensus_nodelet.cpp)
 target_link_libraries(roam_consensus_nodelets roam_consensus_ros roam_ssmi_planner_ros)
 install(TARGETS roam_consensus_ros roam_consensus_nodelets

@@ -114,7 +114,7 @@ class ConsensusNode : public ::testing::Test {
     plan.round = 1;
     plan.robots = 3;
     plan.horizon = 5;
-    plan.poses.resize(14);
+    plan.poses.resize(14 * 7);  // x, y, z, qx, qy, qz, qw a pose
     return plan;
   }
 

@@ -14,5 +14,9 @@ uint32 iteration
 uint32 robots
 # T, poses per robot.
 uint32 horizon
-# robots x horizon poses: poses[l * horizon + tau] is robot l's pose tau.
-geometry_msgs/Pose[] poses
+# robots x horizon poses, 7 values each: x, y, z [m] in the world frame, then the unit
+# quaternion qx, qy, qz, qw; robot l's pose tau is poses[7 (l * horizon + tau) ...
+# 7 (l * horizon + tau) + 6]. float32, not geometry_msgs/Pose's float64: a plan goes out
+# after every iteration, 20 a round, and float64 poses made plans a third of what a robot
+# sent; float32 keeps a position to 4 um at 50 m.
+float32[] poses

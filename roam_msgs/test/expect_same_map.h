@@ -15,6 +15,7 @@ inline void expectSameMap(const roam::SemanticOctomap& a, const roam::SemanticOc
   EXPECT_EQ(a.num_stored_classes, b.num_stored_classes);
   EXPECT_EQ(a.codec, b.codec);
   EXPECT_EQ(a.is_delta, b.is_delta);
+  EXPECT_EQ(a.is_predicted, b.is_predicted);
   EXPECT_EQ(a.uncompressed_size, b.uncompressed_size);
   ASSERT_EQ(a.data.size(), b.data.size());
   EXPECT_TRUE(a.data == b.data);

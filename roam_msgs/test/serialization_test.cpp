@@ -53,6 +53,7 @@ roam::SemanticOctomap makeMap(std::size_t payload_bytes) {
   m.num_stored_classes = 3;
   m.codec = "roam_semantic_v2";
   m.is_delta = true;
+  m.is_predicted = true;
   m.uncompressed_size = 4000000000u;  // needs all 32 bits
   m.data.resize(payload_bytes);
   for (std::size_t i = 0; i < payload_bytes; ++i) m.data[i] = static_cast<uint8_t>((i * 7 + 3) % 256);
@@ -60,9 +61,9 @@ roam::SemanticOctomap makeMap(std::size_t payload_bytes) {
 }
 
 // Exact wire size of SemanticOctomap per its .msg: Header (seq, stamp, frame_id),
-// robot_id, uint64, float64, uint8, codec, bool, uint32, uint8[] (length + bytes).
+// robot_id, uint64, float64, uint8, codec, 2 x bool, uint32, uint8[] (length + bytes).
 uint32_t expectedWireSize(const roam::SemanticOctomap& m) {
-  return 4 + 8 + wireSize(m.header.frame_id) + wireSize(m.robot_id) + 8 + 8 + 1 + wireSize(m.codec) + 1 + 4 + 4 +
+  return 4 + 8 + wireSize(m.header.frame_id) + wireSize(m.robot_id) + 8 + 8 + 1 + wireSize(m.codec) + 2 + 4 + 4 +
          static_cast<uint32_t>(m.data.size());
 }
 
@@ -86,6 +87,7 @@ TEST(SemanticOctomapMsg, RoundTripWithPayload) {
   EXPECT_EQ(got.num_stored_classes, 3);
   EXPECT_EQ(got.codec, "roam_semantic_v2");
   EXPECT_TRUE(got.is_delta);
+  EXPECT_TRUE(got.is_predicted);
   EXPECT_EQ(got.uncompressed_size, 4000000000u);
 
   // The payload is the last field: its bytes end the message, after a uint32 length.
@@ -99,6 +101,7 @@ TEST(SemanticOctomapMsg, RoundTripWithPayload) {
 TEST(SemanticOctomapMsg, RoundTripFullMapWithoutPayload) {
   roam::SemanticOctomap sent = makeMap(0);
   sent.is_delta = false;
+  sent.is_predicted = false;
   sent.uncompressed_size = 0;
   sent.header.frame_id.clear();
   std::vector<uint8_t> wire;
@@ -180,20 +183,20 @@ TEST(ConsensusMsgs, TeamPlanRoundTrip) {
   sent.iteration = 19;
   sent.robots = 2;
   sent.horizon = 3;
-  sent.poses.resize(6);
-  for (size_t i = 0; i < sent.poses.size(); ++i) {
-    sent.poses[i].position.x = 0.5 * i;
-    sent.poses[i].orientation.w = 1.0;
+  sent.poses.assign(6 * 7, 0.0f);
+  for (size_t i = 0; i < 6; ++i) {
+    sent.poses[7 * i] = 0.5f * i;   // x
+    sent.poses[7 * i + 6] = 1.0f;   // qw
   }
   std::vector<uint8_t> wire;
   const roam::TeamPlanMessage got = roundTrip(sent, &wire);
-  // Header, robot_id, uint64, 3 x uint32, Pose[] (length + 7 float64 each).
-  EXPECT_EQ(wire.size(), 4u + 8u + wireSize("world") + wireSize("robot3") + 8u + 12u + 4u + 6u * 56u);
+  // Header, robot_id, uint64, 3 x uint32, float32[] (length + 7 float32 a pose).
+  EXPECT_EQ(wire.size(), 4u + 8u + wireSize("world") + wireSize("robot3") + 8u + 12u + 4u + 6u * 28u);
   EXPECT_EQ(got.round, sent.round);
   EXPECT_EQ(got.iteration, 19u);
-  ASSERT_EQ(got.poses.size(), 6u);
-  EXPECT_EQ(got.poses[5].position.x, 2.5);
-  EXPECT_EQ(got.poses[5].orientation.w, 1.0);
+  ASSERT_EQ(got.poses.size(), 42u);
+  EXPECT_EQ(got.poses[35], 2.5f);
+  EXPECT_EQ(got.poses[41], 1.0f);
 }
 
 TEST(ConsensusMsgs, LedgerAndPoseRoundTrip) {

@@ -11,11 +11,11 @@
 
 namespace roam {
 
-geometry_msgs::Pose poseToMsg(const Eigen::Isometry3d& pose) { return tf2::toMsg(pose); }
+namespace {
 
-Eigen::Isometry3d poseFromMsg(const geometry_msgs::Pose& msg) {
-  const Eigen::Vector3d p(msg.position.x, msg.position.y, msg.position.z);
-  Eigen::Quaterniond q(msg.orientation.w, msg.orientation.x, msg.orientation.y, msg.orientation.z);
+/// A pose from a message's position and quaternion; throws std::runtime_error unless
+/// both are finite and the quaternion is of unit length to within 10 %.
+Eigen::Isometry3d checkedPose(const Eigen::Vector3d& p, Eigen::Quaterniond q) {
   if (!p.allFinite() || !q.coeffs().allFinite()) throw std::runtime_error("a pose is not finite");
   const double norm = q.norm();
   if (!(norm > 0.9 && norm < 1.1))
@@ -27,6 +27,17 @@ Eigen::Isometry3d poseFromMsg(const geometry_msgs::Pose& msg) {
   return pose;
 }
 
+constexpr size_t kPlanPoseValues = 7;  ///< x, y, z, qx, qy, qz, qw per pose of a TeamPlanMessage
+
+}  // namespace
+
+geometry_msgs::Pose poseToMsg(const Eigen::Isometry3d& pose) { return tf2::toMsg(pose); }
+
+Eigen::Isometry3d poseFromMsg(const geometry_msgs::Pose& msg) {
+  return checkedPose(Eigen::Vector3d(msg.position.x, msg.position.y, msg.position.z),
+                     Eigen::Quaterniond(msg.orientation.w, msg.orientation.x, msg.orientation.y, msg.orientation.z));
+}
+
 roam::TeamPlanMessage planToMsg(const TeamPlan& plan, const std::string& robot_id, uint64_t round, int iteration) {
   roam::TeamPlanMessage msg;
   msg.robot_id = robot_id;
@@ -34,8 +45,13 @@ roam::TeamPlanMessage planToMsg(const TeamPlan& plan, const std::string& robot_i
   msg.iteration = static_cast<uint32_t>(iteration);
   msg.robots = static_cast<uint32_t>(plan.robots());
   msg.horizon = static_cast<uint32_t>(plan.horizon());
-  msg.poses.reserve(plan.poses().size());
-  for (const Eigen::Isometry3d& pose : plan.poses()) msg.poses.push_back(poseToMsg(pose));
+  msg.poses.reserve(plan.poses().size() * kPlanPoseValues);
+  for (const Eigen::Isometry3d& pose : plan.poses()) {
+    const Eigen::Quaterniond q(pose.linear());
+    for (const double v : {pose.translation().x(), pose.translation().y(), pose.translation().z(), q.x(), q.y(), q.z(),
+                           q.w()})
+      msg.poses.push_back(static_cast<float>(v));
+  }
   return msg;
 }
 
@@ -43,12 +59,17 @@ TeamPlan planFromMsg(const roam::TeamPlanMessage& msg, int robots, int horizon) 
   if (msg.robots != static_cast<uint32_t>(robots) || msg.horizon != static_cast<uint32_t>(horizon))
     throw std::runtime_error("a plan of " + std::to_string(msg.robots) + " x " + std::to_string(msg.horizon) +
                              " poses, expected " + std::to_string(robots) + " x " + std::to_string(horizon));
-  if (msg.poses.size() != static_cast<size_t>(robots) * horizon)
-    throw std::runtime_error("a plan declares " + std::to_string(robots) + " x " + std::to_string(horizon) +
-                             " poses but holds " + std::to_string(msg.poses.size()));
+  if (msg.poses.size() != static_cast<size_t>(robots) * horizon * kPlanPoseValues)
+    throw std::runtime_error(
+        "a plan declares " + std::to_string(robots) + " x " + std::to_string(horizon) + " poses but holds " +
+        std::to_string(msg.poses.size() / kPlanPoseValues) + " (" + std::to_string(msg.poses.size()) + " values, " +
+        std::to_string(kPlanPoseValues) + " a pose)");
   if (msg.round == 0) throw std::runtime_error("a plan of round 0 (rounds start at 1)");
   TeamPlan plan(robots, horizon);
-  for (size_t i = 0; i < msg.poses.size(); ++i) plan.poses()[i] = poseFromMsg(msg.poses[i]);
+  for (size_t i = 0; i < plan.poses().size(); ++i) {
+    const float* v = msg.poses.data() + i * kPlanPoseValues;
+    plan.poses()[i] = checkedPose(Eigen::Vector3d(v[0], v[1], v[2]), Eigen::Quaterniond(v[6], v[3], v[4], v[5]));
+  }
   return plan;
 }
 
