@@ -104,8 +104,11 @@ class ConsensusNodelet : public nodelet::Nodelet {
     bool complete = true;
     for (int i = 0; i < team_size; ++i)
       for (int j = i + 1; j < team_size; ++j) complete = complete && graph.adjacent(i, j);
-    // TeamMeanMap is line 4's result only there (Metropolis A_ij = 1/|V| for all j).
-    predict_ = options_.predicted_deltas && complete && options_.map.consensus_step == 1.0;
+    // TeamMeanMap is line 4's result only there (Metropolis A_ij = 1/|V| for all j). The
+    // mean is kept whenever a neighbour may send deltas against it, whatever this robot's
+    // own ~map_predicted_deltas says.
+    keep_round_means_ = complete && options_.map.consensus_step == 1.0;
+    predict_ = keep_round_means_ && options_.predicted_deltas;
     rounds_ = std::make_unique<MapRounds>(options_.map_publish_period, options_.map_integrate_delay);
     MapDecodeLimits decode_limits;
     decode_limits.max_body_bytes = options_.max_map_decoded_bytes;
@@ -331,7 +334,7 @@ class ConsensusNodelet : public nodelet::Nodelet {
     const std::shared_ptr<const SharedSemanticMap> own = own_map_->map();
     if (!own || !aligned_) return;
     own->read([&](const SemanticOcTree& tree) { consensus_->exchangedMap(tree, *exchanged_); });
-    const bool predicted = round_mean_ && round_mean_->round() + 1 == round;
+    const bool predicted = predict_ && round_mean_ && round_mean_->round() + 1 == round;
     const MapMessage encoded = sender_->encode(*exchanged_, predicted ? round_mean_.get() : nullptr);
     predicted_maps_sent_ += encoded.predicted;
     roam::SemanticOctomap msg = mapToMsg(encoded, map_options_, options_.robot_id, *rounds_, round);
@@ -393,7 +396,7 @@ class ConsensusNodelet : public nodelet::Nodelet {
   /// of every robot's map of this round, when this robot holds them all.
   void updateRoundMean(int64_t round, const std::vector<NeighbourMap>& maps) {
     round_mean_.reset();
-    if (predict_ && sent_round_ == round && static_cast<int>(maps.size()) == teamSize() - 1) {
+    if (keep_round_means_ && sent_round_ == round && static_cast<int>(maps.size()) == teamSize() - 1) {
       const ros::WallTime start = ros::WallTime::now();
       std::vector<const SemanticOcTree*> team(teamSize(), nullptr);
       team[options_.self] = &sender_->receiversCopy();
@@ -683,7 +686,8 @@ class ConsensusNodelet : public nodelet::Nodelet {
   uint64_t maps_of_other_rounds_ = 0;  ///< neighbour maps left out: they missed their round
   uint64_t full_map_requests_ = 0;     ///< neighbours' requests for a full map honoured
   uint64_t predicted_maps_sent_ = 0;   ///< map messages sent as deltas against the round's team mean
-  bool predict_ = false;               ///< ~map_predicted_deltas, on the complete graph with eps_m = 1
+  bool keep_round_means_ = false;      ///< the complete graph with eps_m = 1: neighbours may predict
+  bool predict_ = false;               ///< and ~map_predicted_deltas: this robot does
   /// The team's mean map of the last round that held every robot's map (TeamMeanMap).
   std::shared_ptr<const TeamMeanMap> round_mean_;
   double mean_ms_ = 0.0;               ///< computing the last round's mean

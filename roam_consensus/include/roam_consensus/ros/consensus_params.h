@@ -32,6 +32,7 @@ struct ConsensusNodeOptions {
   /// a round that held every robot's map is a delta against the team's mean map of that
   /// round (TeamMeanMap), which leaves out the neighbours' news the consensus step relays;
   /// on other graphs, or eps_m < 1, the deltas are against the last message as before.
+  /// Only what this robot sends: it keeps the round means for its neighbours either way.
   bool predicted_deltas = true;
   TeamPlanOptions plan;  ///< with the mode applied
   LedgerOptions ledger;
