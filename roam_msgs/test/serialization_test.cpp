@@ -208,10 +208,12 @@ TEST(ConsensusMsgs, LedgerAndPoseRoundTrip) {
   sent.entries[2].round = 7;
   sent.entries[2].status = roam::LedgerEntryMessage::PLANNING;
   sent.full_map_from = {"robot3"};
+  sent.team_mean_round = 359611001ull;
   std::vector<uint8_t> wire;
   const roam::LedgerMessage got = roundTrip(sent, &wire);
-  EXPECT_EQ(wire.size(), 4u + 8u + wireSize("") + wireSize("robot1") + 4u + 3u * 25u + 4u + wireSize("robot3"));
+  EXPECT_EQ(wire.size(), 4u + 8u + wireSize("") + wireSize("robot1") + 4u + 3u * 25u + 4u + wireSize("robot3") + 8u);
   EXPECT_EQ(got.full_map_from, std::vector<std::string>{"robot3"});
+  EXPECT_EQ(got.team_mean_round, 359611001ull);
   ASSERT_EQ(got.entries.size(), 3u);
   EXPECT_EQ(got.entries[2].epoch, sent.entries[2].epoch);
   EXPECT_EQ(got.entries[2].sequence, 41u);

@@ -127,6 +127,7 @@ class ConsensusNodelet : public nodelet::Nodelet {
     row_progress_ = std::make_unique<RowProgress>(pattern_, options_.row);
     team_poses_.resize(team_size);
     phi_.assign(team_size, std::nullopt);
+    neighbour_mean_round_.assign(team_size, 0);
 
     diagnostics_ = std::make_unique<InputDiagnostics>(nh, "roam/Consensus", options_.robot_id, 5.0);
     own_map_ = std::make_unique<SemanticMapSource>(nh, map_topic_, map_options_, diagnostics_.get());
@@ -300,8 +301,9 @@ class ConsensusNodelet : public nodelet::Nodelet {
   }
 
   void onPeerLedger(const std::string& topic_robot, const roam::LedgerMessage& msg) {
-    receive("ledger", topic_robot, msg, options_.max_message_bytes, [&](int) {
+    receive("ledger", topic_robot, msg, options_.max_message_bytes, [&](int j) {
       ledger_->merge(ledgerFromMsg(msg, teamSize()), clock());
+      neighbour_mean_round_[j] = msg.team_mean_round;
       const auto& from = msg.full_map_from;
       if (std::find(from.begin(), from.end(), options_.robot_id) != from.end()) onFullMapRequest(topic_robot);
     });
@@ -334,7 +336,7 @@ class ConsensusNodelet : public nodelet::Nodelet {
     const std::shared_ptr<const SharedSemanticMap> own = own_map_->map();
     if (!own || !aligned_) return;
     own->read([&](const SemanticOcTree& tree) { consensus_->exchangedMap(tree, *exchanged_); });
-    const bool predicted = predict_ && round_mean_ && round_mean_->round() + 1 == round;
+    const bool predicted = predict_ && round_mean_ && round_mean_->round() + 1 == round && everyoneHolds(*round_mean_);
     const MapMessage encoded = sender_->encode(*exchanged_, predicted ? round_mean_.get() : nullptr);
     predicted_maps_sent_ += encoded.predicted;
     roam::SemanticOctomap msg = mapToMsg(encoded, map_options_, options_.robot_id, *rounds_, round);
@@ -392,6 +394,15 @@ class ConsensusNodelet : public nodelet::Nodelet {
     team_map_pub_.publish(msg);
   }
 
+  /// Whether every other robot's last ledger said it holds this round's mean: one that
+  /// missed a map of the round (a link to a third robot was down) could not read a delta
+  /// against it and would ask for a full map every round the link stays down.
+  bool everyoneHolds(const TeamMeanMap& mean) const {
+    for (int j = 0; j < teamSize(); ++j)
+      if (j != options_.self && neighbour_mean_round_[j] != static_cast<uint64_t>(mean.round())) return false;
+    return true;
+  }
+
   /// The base of the next round's predicted deltas, ours and our neighbours': the mean
   /// of every robot's map of this round, when this robot holds them all.
   void updateRoundMean(int64_t round, const std::vector<NeighbourMap>& maps) {
@@ -443,6 +454,7 @@ class ConsensusNodelet : public nodelet::Nodelet {
     }
     roam::LedgerMessage ledger = ledgerToMsg(ledger_->publish(), options_.robot_id);
     for (int j : received_->awaitingFullMap()) ledger.full_map_from.push_back(options_.robots[j]);
+    ledger.team_mean_round = round_mean_ && round_mean_->round() > 0 ? static_cast<uint64_t>(round_mean_->round()) : 0;
     ledger.header.stamp = ros::Time::now();
     meter_->sent(wireBytes(ledger), "ledger");
     ledger_pub_.publish(ledger);
@@ -690,6 +702,7 @@ class ConsensusNodelet : public nodelet::Nodelet {
   bool predict_ = false;               ///< and ~map_predicted_deltas: this robot does
   /// The team's mean map of the last round that held every robot's map (TeamMeanMap).
   std::shared_ptr<const TeamMeanMap> round_mean_;
+  std::vector<uint64_t> neighbour_mean_round_;  ///< per robot: the team mean its last ledger said it holds
   double mean_ms_ = 0.0;               ///< computing the last round's mean
   double full_map_requests_ignored_until_ = 0.0;  ///< [s, clock()] the round of our last full map is integrated
   std::optional<ros::Time> last_path_stamp_;
