@@ -30,7 +30,6 @@ class TeamMeanMap {
   TeamMeanMap(int64_t round, const std::vector<const SemanticOcTree*>& maps, const SemanticOcTreeOptions& map);
 
   int64_t round() const { return round_; }
-  size_t numLeaves() const { return leaves_.size(); }
   /// Replaces `out`'s content by the mean (its parameters must be the maps';
   /// std::invalid_argument otherwise).
   void writeTo(SemanticOcTree& out) const;
