@@ -64,6 +64,18 @@ TEST_F(ExplorationLoopTest, TheSameSeedGivesTheSameRun) {
   EXPECT_EQ(a.mean_clearance, b.mean_clearance);
 }
 
+TEST_F(ExplorationLoopTest, TheGradientRunUsesTheObjectivesWeights) {
+  // run_exploration's --overlap-weight: without the overlap term (5.11) the poses no
+  // longer push each other apart, the robot drives elsewhere; Frontier ignores it.
+  ExplorationLoopOptions without_overlap = options;
+  without_overlap.optimizer.objective.overlap_weight = 0.0;
+  const ExplorationRun with = runExploration(world, clearance, start, Method::kGradient, options, 4);
+  const ExplorationRun without = runExploration(world, clearance, start, Method::kGradient, without_overlap, 4);
+  EXPECT_NE(with.mean_clearance, without.mean_clearance);
+  EXPECT_EQ(runExploration(world, clearance, start, Method::kFrontier, options, 4).mean_clearance,
+            runExploration(world, clearance, start, Method::kFrontier, without_overlap, 4).mean_clearance);
+}
+
 TEST_F(ExplorationLoopTest, OnABinaryMapSsmiIsFsmi) {
   // With one class SSMI (Prop. 3) reduces to the binary occupancy information: the two
   // objectives choose the same paths and the runs agree sample by sample.

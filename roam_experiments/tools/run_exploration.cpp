@@ -39,6 +39,8 @@ const char* kUsage = R"(run_exploration --classes FILE --csv FILE [options]
   --camera-size WxH     camera pixels (default 80x60)
   --palette P           multi (default: the classes file) or binary (one class, Sec. 4.5.1)
   --budget-m D          [m] of travel per run (default 40)
+  --collision-weight G  gradient: gamma_c of (5.12) (default Sec. 5.5's 5e-4)
+  --overlap-weight G    gradient: gamma_q of (5.12) (default Sec. 5.5's 1)
   --record-m D          [m] between recorded samples (default 0.5)
   --csv FILE            the samples
   --classes-csv FILE    per run and class: predicted, true positives, precision, recall
@@ -47,6 +49,8 @@ const char* kUsage = R"(run_exploration --classes FILE --csv FILE [options]
 struct Args {
   std::string experiment = "run", world = "office", classes, csv, classes_csv, sensor = "planar", palette = "multi";
   double world_size = 0.0, door_width = 2.0, budget = 40.0, record = 0.5;
+  double collision_weight = ViewpointObjectiveOptions().collision_weight;
+  double overlap_weight = ViewpointObjectiveOptions().overlap_weight;
   uint32_t world_seed = 0;
   int starts = 3, camera_width = 80, camera_height = 60;
   std::vector<Method> methods = {Method::kFrontier, Method::kFsmi, Method::kSsmi};
@@ -75,6 +79,8 @@ Args parse(int argc, char** argv) {
       else if (key == "--palette") a.palette = v;
       else if (key == "--budget-m") a.budget = std::stod(v);
       else if (key == "--record-m") a.record = std::stod(v);
+      else if (key == "--collision-weight") a.collision_weight = std::stod(v);
+      else if (key == "--overlap-weight") a.overlap_weight = std::stod(v);
       else if (key == "--classes") a.classes = v;
       else if (key == "--csv") a.csv = v;
       else if (key == "--classes-csv") a.classes_csv = v;
@@ -133,7 +139,10 @@ int main(int argc, char** argv) {
                                                     : std::vector<uint16_t>{sim::village::kAsphalt,
                                                                             sim::village::kDirtRoad,
                                                                             sim::village::kGrass};
-    const ExplorationLoopOptions options = experimentOptions(setup, palette, loaded.world);
+    ExplorationLoopOptions options = experimentOptions(setup, palette, loaded.world);
+    options.optimizer.objective.collision_weight = a.collision_weight;
+    options.optimizer.objective.overlap_weight = a.overlap_weight;
+    options.optimizer.objective.validate();
     // Starts clear of the base's inflated radius, drawn from the world's seed.
     const std::vector<PlanarPose> starts =
         clearance.randomFreePoses(a.starts, options.supervisor.exploration.path.robot_radius + 0.1, a.world_seed + 1);
