@@ -83,7 +83,8 @@ LeafField LogOddsExpansion::field(const SemanticOcTree& tree) const {
 }
 
 bool sameMapParameters(const SemanticOcTreeOptions& a, const SemanticOcTreeOptions& b) {
-  return a.resolution == b.resolution && a.num_stored_classes == b.num_stored_classes && a.palette.sameIds(b.palette);
+  return a.resolution == b.resolution && a.num_stored_classes == b.num_stored_classes && a.palette.sameIds(b.palette) &&
+         a.sensor_model.prior_occupancy == b.sensor_model.prior_occupancy;
 }
 
 }  // namespace roam

@@ -55,8 +55,7 @@ MapConsensus::MapConsensus(const MapConsensusOptions& options, const SemanticOcT
 }
 
 void MapConsensus::checkMap(const SemanticOcTree& tree, const char* what) const {
-  if (!sameMapParameters(tree.options(), map_) ||
-      tree.options().sensor_model.prior_occupancy != map_.sensor_model.prior_occupancy)
+  if (!sameMapParameters(tree.options(), map_))
     throw std::invalid_argument(std::string("MapConsensus: the ") + what +
                                 " has another resolution, K_s, palette or prior");
 }

@@ -8,8 +8,7 @@
 namespace roam {
 
 MapDifference compareMaps(const SemanticOcTree& a, const SemanticOcTree& b) {
-  if (!sameMapParameters(a.options(), b.options()) ||
-      a.options().sensor_model.prior_occupancy != b.options().sensor_model.prior_occupancy)
+  if (!sameMapParameters(a.options(), b.options()))
     throw std::invalid_argument("compareMaps: maps of different parameters");
   const LogOddsExpansion expansion(a.palette(), a.options().num_stored_classes);
   const int K = expansion.numClasses();

@@ -5,13 +5,6 @@
 #include "roam_consensus/log_odds_expansion.h"
 
 namespace roam {
-namespace {
-
-bool sameKind(const SemanticOcTreeOptions& a, const SemanticOcTreeOptions& b) {
-  return sameMapParameters(a, b) && a.sensor_model.prior_occupancy == b.sensor_model.prior_occupancy;
-}
-
-}  // namespace
 
 TeamMeanMap::TeamMeanMap(int64_t round, const std::vector<const SemanticOcTree*>& maps,
                          const SemanticOcTreeOptions& map)
@@ -19,7 +12,7 @@ TeamMeanMap::TeamMeanMap(int64_t round, const std::vector<const SemanticOcTree*>
   map.validate();
   if (maps.empty()) throw std::invalid_argument("TeamMeanMap: no maps");
   for (const SemanticOcTree* m : maps)
-    if (m == nullptr || !sameKind(m->options(), map))
+    if (m == nullptr || !sameMapParameters(m->options(), map))
       throw std::invalid_argument("TeamMeanMap: a map is missing or has another resolution, K_s, palette or prior");
   const LogOddsExpansion expansion(map.palette, map.num_stored_classes);
   const int K = expansion.numClasses();
@@ -46,7 +39,7 @@ TeamMeanMap::TeamMeanMap(int64_t round, const std::vector<const SemanticOcTree*>
 }
 
 void TeamMeanMap::writeTo(SemanticOcTree& out) const {
-  if (!sameKind(out.options(), map_))
+  if (!sameMapParameters(out.options(), map_))
     throw std::invalid_argument("TeamMeanMap: the output map has another resolution, K_s, palette or prior");
   std::vector<LeafAssignment> leaves = leaves_;  // assignLeaves moves them out
   out.assignLeaves(leaves);

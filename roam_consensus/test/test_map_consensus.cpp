@@ -537,6 +537,11 @@ TEST(MapConsensus, RefusesStrangersAndOtherMaps) {
   EXPECT_THROW(robot.integrate(own, own, {{1, &wrong}}), std::invalid_argument);
   EXPECT_THROW(robot.integrate(own, wrong, {}), std::invalid_argument);
   EXPECT_THROW(robot.teamMap(own, wrong), std::invalid_argument);
+  SemanticOcTreeOptions other_prior = test_maps::mapOptions();  // h_0 fills unknown space
+  other_prior.sensor_model.prior_occupancy = 0.3;
+  const SemanticOcTree unlike(other_prior);
+  EXPECT_THROW(robot.integrate(own, own, {{1, &unlike}}), std::invalid_argument);
+  EXPECT_THROW(compareMaps(own, unlike), std::invalid_argument);
   MapConsensusOptions bad;
   bad.consensus_step = 1.5;
   EXPECT_THROW(MapConsensus(bad, test_maps::mapOptions(), line, 0), std::invalid_argument);

@@ -278,6 +278,10 @@ TEST(TeamMeanMap, IsTheMeanOfEveryMapWithThePriorWhereOneKnowsNothing) {
   EXPECT_THROW(TeamMeanMap(0, {a.get(), &foreign}, o), std::invalid_argument);
   SemanticOcTree foreign_out(other);
   EXPECT_THROW(mean.writeTo(foreign_out), std::invalid_argument);
+  SemanticOcTreeOptions other_prior = o;
+  other_prior.sensor_model.prior_occupancy = 0.3;
+  const SemanticOcTree unlike(other_prior);
+  EXPECT_THROW(TeamMeanMap(0, {a.get(), &unlike}, o), std::invalid_argument);
 }
 
 TEST(MapLink, APredictedDeltaNeedsTheMeanOfTheRoundBefore) {

@@ -40,7 +40,8 @@ class LogOddsExpansion {
   int num_stored_;
 };
 
-/// Whether two maps hold the same kind of values (resolution, K_s, palette ids).
+/// Whether two maps hold the same kind of values (resolution, K_s, palette ids, prior):
+/// what averaging, comparing or merging them needs.
 bool sameMapParameters(const SemanticOcTreeOptions& a, const SemanticOcTreeOptions& b);
 
 }  // namespace roam
