@@ -16,7 +16,8 @@ and with --consensus also
     bytes_per_s_<kind>: D  of it, the map, plan, ledger and pose messages
     round: R               the planning round it was in at the end
 and with --cut-link PEER:START:DURATION (the link to PEER is down from START for DURATION s)
-    phi_<PEER>_before_cut: P       phi to PEER (6.2) at the last integration before the cut
+    phi_<PEER>_before_cut: P       the median of phi to PEER (6.2) over the integrations of
+                                   the last DURATION s before the cut
     phi_<PEER>_after_restore: Q    at the first integration of PEER's map after the link is back
     link_restore_to_agreement_s: T from the link's return to the first integration with phi
                                    to PEER below P (nan: not within the run)
@@ -27,6 +28,7 @@ import argparse
 import fcntl
 import math
 import os
+import statistics
 import sys
 import time
 
@@ -46,8 +48,13 @@ def say(text):
 
 class LinkCutWatch:
     """phi to one peer around a link cut, by the time of the integration that computed it
-    (consensus_stats keeps the last value while the link is down): the last value before
-    the cut, the first after the link is back, and when it is below the first again."""
+    (consensus_stats keeps the last value while the link is down): the median before the
+    cut, the first value after the link is back, and when it is below the median again.
+
+    The median, not the last value: phi varies from one 5 s round to the next by a factor
+    of 2-4 (one run of team_multimaster_test: 31e3-61e3 in the 30 s before the cut,
+    5.6e3-26e3 after the link was back). A run whose last value before the cut was a low
+    one (7.5e3) failed the test: no round after the return came below it within 60 s."""
 
     def __init__(self, spec, start_time):
         peer, start, duration = spec.rsplit(":", 2)
@@ -55,7 +62,7 @@ class LinkCutWatch:
         self.start_time = start_time
         self.start = float(start)
         self.end = self.start + float(duration)
-        self.before = None
+        self.before_values = {}  # integration stamp -> phi, within `duration` s before the cut
         self.first_after = None
         self.agreement_after = None
 
@@ -65,17 +72,22 @@ class LinkCutWatch:
             return
         phi, at = float(phi), float(stamp) - self.start_time
         if at < self.start:
-            self.before = phi
+            if at >= self.start - (self.end - self.start):
+                self.before_values[at] = phi
         elif at >= self.end:
             if self.first_after is None:
                 self.first_after = phi
-            if self.agreement_after is None and self.before is not None and phi < self.before:
+            before = self.before()
+            if self.agreement_after is None and before is not None and phi < before:
                 self.agreement_after = at - self.end
+
+    def before(self):
+        return statistics.median(self.before_values.values()) if self.before_values else None
 
     def results(self, prefix):
         nan = float("nan")
         value = lambda v: v if v is not None else nan
-        return [f"{prefix}phi_{self.peer}_before_cut: {value(self.before):.6g}",
+        return [f"{prefix}phi_{self.peer}_before_cut: {value(self.before()):.6g}",
                 f"{prefix}phi_{self.peer}_after_restore: {value(self.first_after):.6g}",
                 f"{prefix}link_restore_to_agreement_s: {value(self.agreement_after):.1f}"]
 

@@ -155,7 +155,8 @@ TEST(TeamMultimaster, SurvivesALinkCutAndAKilledRobot) {
     ASSERT_TRUE(r.count("link_restore_to_agreement_s")) << run.output;
     const double agreement = std::stod(r["link_restore_to_agreement_s"]);
     EXPECT_TRUE(std::isfinite(agreement) && agreement <= kAgreementWithin)
-        << "phi_" << peer << " not below " << r["phi_" + peer + "_before_cut"] << " within " << kAgreementWithin
+        << "phi_" << peer << " not below its median before the cut, " << r["phi_" + peer + "_before_cut"] << ", within "
+        << kAgreementWithin
         << " s of the link's return\n" << run.output;
 
     const Progress& after_kill = firstAfter(p, kKillTime + 2 * kSilenceTimeout);
